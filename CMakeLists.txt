@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.16)
+project(cndt_octomap VERSION 0.1.0 LANGUAGES CXX)
+
+# Default the build type only when the user did not choose one, so that
+# -DCMAKE_BUILD_TYPE=Debug keeps working.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build the libraries as shared objects" ON)
+option(CNDT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CNDT_BUILD_BENCHMARKS "Build the benchmarks in bench/ (Google Benchmark)" ON)
+option(CNDT_BUILD_TOOLS "Build the cndt command" ON)
+option(CNDT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(CNDT_SANITIZERS "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CndtTargetOptions)
+include(GNUInstallDirs)
+
+if(CNDT_SANITIZERS)
+  add_compile_options(-fsanitize=${CNDT_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CNDT_SANITIZERS})
+endif()
+
+find_package(octomap REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+
+# Where tests, benchmarks and the demo find the shared real data.
+set(CNDT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with the real LiDAR scans and maps (../shared/data)")
+
+add_subdirectory(src)
+
+if(CNDT_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+
+if(CNDT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(CNDT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and package export ---------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/cndt_octomap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT cndt_octomapTargets
+        NAMESPACE cndt_octomap::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cndt_octomap)
+configure_package_config_file(cmake/cndt_octomapConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomapConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cndt_octomap)
+write_basic_package_version_file(
+  "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomapConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomapConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomapConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cndt_octomap)

@@ -1,0 +1,1 @@
+# the cndt command (issue 4)
