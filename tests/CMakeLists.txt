@@ -17,6 +17,7 @@ endfunction()
 
 cndt_add_test(test_atomic_file SOURCES test_atomic_file.cpp LIBS cndt_octomap)
 cndt_add_test(test_semantic_kitti_labels SOURCES test_semantic_kitti_labels.cpp LIBS cndt_octomap)
+cndt_add_test(test_ndt_model SOURCES test_ndt_model.cpp LIBS cndt_octomap cndt_octomap_io)
 
 # Modules add their suites here.
 foreach(module io sim eval localization cli)

@@ -1,0 +1,178 @@
+#pragma once
+// ClusteredNdtOcTree: a drop-in replacement for octomap::OcTree that runs
+// OctoMap's own update, NDT-OM, or C-NDT-OM (DESIGN.md s.3-5).
+//
+// Code written against OcTree keeps working: iterators, search, castRay,
+// updateNode, insertPointCloud, isNodeOccupied, write/read, writeBinary.
+// Labels, Gaussians and clusters are an addition. The OcTree-style calls
+// that update single cells (updateNode, insertRay, setNodeValue) keep
+// OctoMap's own model and parameters in every mode.
+//
+// Limits: keys are OctoMap's depth-16 keys, so a map spans
+// +-32768 * resolution metres around the origin (+-19.6 km at 0.6 m); points
+// outside are dropped. Log-odds are clamped as NdtSensorModel says. Results
+// do not depend on the thread count: cross-cell sums are accumulated in
+// fixed point, so the order in which threads add them cannot change a bit.
+
+#include <octomap/OccupancyOcTreeBase.h>
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cndt_octomap/ClusterIndex.h"
+#include "cndt_octomap/ClusteredNdtOcTreeNode.h"
+#include "cndt_octomap/ClusteringSettings.h"
+#include "cndt_octomap/SensorModel.h"
+#include "cndt_octomap/UpdateMode.h"
+
+namespace cndt {
+
+/// What the last insertPointCloud did (for progress output and benchmarks).
+struct ScanUpdateStats {
+  size_t points_in = 0;          ///< points given
+  size_t points_used = 0;        ///< inside the range limits and the key space
+  size_t points_skipped = 0;     ///< non-finite, out of range or out of the key space
+  size_t local_cells = 0;        ///< scan-local NDT cells (rays cast)
+  size_t traversed_cells = 0;    ///< voxel visits along all rays
+  size_t updated_cells = 0;      ///< map cells whose log-odds changed
+  size_t clusters_touched = 0;   ///< clusters that shared evidence in this scan
+  size_t cluster_cells_updated = 0;  ///< members updated through their cluster
+};
+
+class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode> {
+ public:
+  using NodeType = ClusteredNdtOcTreeNode;
+
+  /// An empty map; update mode ClusteredNdtOm, default settings.
+  explicit ClusteredNdtOcTree(double resolution);
+  /// Loads a native .ot file written by write(). Throws cndt::FileError if it
+  /// cannot be opened and cndt::MapFormatError if it is not a
+  /// ClusteredNdtOcTree map or is truncated or corrupt.
+  explicit ClusteredNdtOcTree(const std::string& ot_file);
+  ClusteredNdtOcTree(const ClusteredNdtOcTree& rhs);
+  ClusteredNdtOcTree& operator=(const ClusteredNdtOcTree& rhs);
+  ~ClusteredNdtOcTree() override;
+
+  ClusteredNdtOcTree* create() const override;
+  std::string getTreeType() const override { return "ClusteredNdtOcTree"; }
+
+  // ---- settings -----------------------------------------------------------
+  void setUpdateMode(UpdateMode mode) { mode_ = mode; }
+  UpdateMode getUpdateMode() const { return mode_; }
+  /// Throws std::invalid_argument if a parameter is out of range.
+  void setSensorModel(const NdtSensorModel& model);
+  const NdtSensorModel& getSensorModel() const { return sensor_model_; }
+  /// Throws std::invalid_argument if a parameter is out of range. Changing
+  /// settings on a map that has clusters keeps the clusters.
+  void setClusteringSettings(const ClusteringSettings& settings);
+  const ClusteringSettings& getClusteringSettings() const { return clustering_; }
+  /// Threads used by insertPointCloud (>= 1). Not saved; results do not depend on it.
+  void setThreadCount(unsigned threads);
+  unsigned getThreadCount() const { return threads_; }
+
+  // ---- updates --------------------------------------------------------------
+  using octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud;
+  /// OcTree's signature and meaning. In OctoMap mode this is OcTree's own
+  /// update (node for node the same map). In the NDT modes the scan is one
+  /// unlabelled NDT-OM update: points closer than min_range_m or farther
+  /// than max_range_m (or a positive maxrange) are dropped; lazy_eval and
+  /// discretize do not change the result there.
+  void insertPointCloud(const octomap::Pointcloud& scan, const octomap::point3d& sensor_origin,
+                        double maxrange = -1., bool lazy_eval = false,
+                        bool discretize = false) override;
+  /// A labelled scan (SemanticKITTI encoding: class | instance << 16), points
+  /// and origin in the world frame. Throws std::invalid_argument if the sizes
+  /// differ. In OctoMap mode occupancy is exactly OcTree's; the endpoint
+  /// cells additionally collect labels and moments.
+  void insertPointCloud(const octomap::Pointcloud& points, const std::vector<uint32_t>& labels,
+                        const octomap::point3d& origin, double maxrange = -1.);
+
+  const ScanUpdateStats& lastScanStats() const { return last_stats_; }
+  /// Scans inserted through insertPointCloud since the map was created.
+  uint64_t scanCount() const { return scan_count_; }
+
+  // ---- clusters -------------------------------------------------------------
+  const ClusterIndex& clusters() const { return clusters_; }
+  /// The cell of `key` if it holds a payload (Gaussian, labels or cluster).
+  const ClusteredNdtOcTreeNode* findCell(const octomap::OcTreeKey& key) const;
+  /// Number of cells that hold a payload.
+  size_t payloadCellCount() const;
+
+  // ---- files ------------------------------------------------------------------
+  using octomap::AbstractOcTree::write;
+  /// Writes the native .ot crash-safely (temporary file + rename); throws
+  /// cndt::FileError on failure. Returns true (OcTree's signature).
+  bool write(const std::string& filename) const;
+  /// The .bt OcTree::writeBinary would write (maximum-likelihood, pruned),
+  /// without modifying this map (OcTree's own writeBinary prunes and
+  /// thresholds the live tree). Crash-safe for files.
+  bool writeBinary(const std::string& filename) const;
+  bool writeBinary(std::ostream& s) const;
+  /// The .bt of the tree as it is (OcTree::writeBinaryConst), with the tree
+  /// id "OcTree" so that every OctoMap tool reads it as the occupancy map it
+  /// is. Crash-safe for files.
+  bool writeBinaryConst(const std::string& filename) const;
+  bool writeBinaryConst(std::ostream& s) const;
+  /// Native .ot payload stream: a header block (format version, mode, all
+  /// settings, cluster ids) then the nodes. readData throws
+  /// cndt::MapFormatError on truncated or corrupt data and leaves the tree
+  /// empty. (Through octomap::AbstractOcTree::read, a failed read cannot
+  /// hand back the tree OctoMap's factory allocated: prefer the file
+  /// constructor or cndt::readClusteredNdtOcTree.)
+  std::istream& readData(std::istream& s) override;
+  std::ostream& writeData(std::ostream& s) const override;
+
+  // ---- OcTree overrides ---------------------------------------------------------
+  /// Nodes and payloads, plus the cluster and cell indices.
+  size_t memoryUsage() const override;
+  void clear() override;
+  /// Hides OcTreeBaseImpl::deleteNode so the cell and cluster indices stay
+  /// consistent with the nodes.
+  bool deleteNode(const octomap::OcTreeKey& key, unsigned int depth = 0);
+  bool deleteNode(const octomap::point3d& value, unsigned int depth = 0);
+  bool deleteNode(double x, double y, double z, unsigned int depth = 0);
+
+  /// Same nodes (keys, depths, log-odds, payloads), same mode and settings,
+  /// same clusters.
+  bool operator==(const ClusteredNdtOcTree& rhs) const;
+  bool operator!=(const ClusteredNdtOcTree& rhs) const { return !(*this == rhs); }
+
+  /// Registers the type with OctoMap's AbstractOcTree factory (idempotent).
+  /// The library does this when it is loaded; a static link or
+  /// `--as-needed` can drop that, which the exported CMake target prevents
+  /// by compiling a call to this into every consumer.
+  static void registerTreeType();
+
+  struct Internals;  // cell index and scan scratch space (src/core)
+
+ protected:
+  /// Pruning collapses only payload-free leaves: a Gaussian, labels or a
+  /// cluster membership must never be merged away or copied eightfold.
+  bool isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const override;
+
+ private:
+  friend class NdtUpdate;
+  void rebuildIndices();
+  void insertNdtScan(const octomap::Pointcloud& points, const uint32_t* labels,
+                     const octomap::point3d& origin, double maxrange);
+  void insertOctoMapLabelledScan(const octomap::Pointcloud& points,
+                                 const std::vector<uint32_t>& labels,
+                                 const octomap::point3d& origin, double maxrange);
+
+  UpdateMode mode_ = UpdateMode::ClusteredNdtOm;
+  NdtSensorModel sensor_model_;
+  ClusteringSettings clustering_;
+  unsigned threads_ = 1;
+  uint64_t scan_count_ = 0;
+  ScanUpdateStats last_stats_;
+  ClusterIndex clusters_;
+  std::unique_ptr<Internals> internals_;
+};
+
+/// Reads a native .ot file; the same errors as the file constructor.
+std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(const std::string& ot_file);
+
+}  // namespace cndt

@@ -1,0 +1,64 @@
+#pragma once
+// The scan-local NDT grid (NDT-OM step 1): the scan's points grouped by map
+// voxel, with per voxel the point count, mean, scatter matrix and the
+// histogram of the points' labels.
+
+// OcTreeKey.h needs these first.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTreeKey.h>
+#include <octomap/Pointcloud.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace cndt {
+
+struct LocalNdtCell {
+  octomap::OcTreeKey key;
+  uint32_t count = 0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  /// (label, points) pairs, heaviest first; ties by label.
+  std::vector<std::pair<uint32_t, uint32_t>> labels;
+};
+
+struct LocalGridLimits {
+  double min_range_m = 0.0;   ///< points closer to the origin are dropped
+  double max_range_m = -1.0;  ///< points farther are dropped; <= 0: no limit
+};
+
+struct LocalNdtGrid {
+  std::vector<LocalNdtCell> cells;  ///< sorted by key in OctoMap's child order
+  size_t points_used = 0;
+  size_t points_skipped = 0;        ///< non-finite, out of range or outside the key space
+};
+
+/// Groups `points` (world frame) into voxels of `resolution` (OctoMap's key
+/// grid, depth 16). `labels` may be null; otherwise it holds one label per
+/// point. Deterministic: cells come out sorted by Morton code, and each
+/// cell's sums are taken in point order.
+LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                               const octomap::point3d& origin, double resolution,
+                               const LocalGridLimits& limits);
+
+/// 48-bit Morton code whose 3-bit groups, from the most significant, are the
+/// child indices OctoMap uses from the root down: sorting by it gives
+/// depth-first order of the tree.
+inline uint64_t mortonCode(const octomap::OcTreeKey& k) {
+  auto spread = [](uint64_t v) {  // 16 bits -> every third bit of 48
+    v &= 0xFFFF;
+    v = (v | (v << 16)) & 0x0000FF0000FFull;
+    v = (v | (v << 8)) & 0x00F00F00F00Full;
+    v = (v | (v << 4)) & 0x0C30C30C30C3ull;
+    v = (v | (v << 2)) & 0x249249249249ull;
+    return v;
+  };
+  return spread(k[0]) | (spread(k[1]) << 1) | (spread(k[2]) << 2);
+}
+
+}  // namespace cndt

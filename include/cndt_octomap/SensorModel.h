@@ -1,0 +1,66 @@
+#pragma once
+// Parameters of the NDT-OM sensor model (DESIGN.md s.4), shared by the
+// `ndt-om` and `c-ndt-om` modes. The `octomap` mode keeps OctoMap's own
+// parameters (setProbHit, setClampingThresMin, ...) on the tree itself.
+
+#include <cstdint>
+
+namespace cndt {
+
+struct NdtSensorModel {
+  /// Strength of the free evidence of a ray through a Gaussian, in [0, 0.5]:
+  /// p = 0.5 - eta * h * (1 - e).
+  double eta = 0.2;
+  /// Per-point probability that the endpoint cell is occupied.
+  double prob_hit = 0.6;
+  /// Per-point probability for a traversed cell that has no valid Gaussian.
+  double prob_miss = 0.4;
+  /// Range noise of the sensor (m); s = sensor_noise_m + 0.5 |x_ML - origin| / 30.
+  double sensor_noise_m = 0.06;
+  /// Upper log-odds clamp (the reference's 255).
+  double clamp_max_log_odds = 255.0;
+  /// Lower log-odds clamp, a setting of its own: the reference's symmetric
+  /// -255 keeps cells that were long seen free from ever turning occupied
+  /// again (nothing can arrive) and keeps distant free cells from pruning.
+  /// The default is chosen by measurement (README, "Choosing the free clamp").
+  double clamp_min_log_odds = -20.0;
+  /// Cap on a cell's point count N: past it old moments are down-weighted,
+  /// so a cell keeps adapting (the reference's 10000).
+  double max_point_count = 10000.0;
+  /// Points a cell needs before its Gaussian is used by the ray model.
+  uint32_t min_points_for_gaussian = 3;
+  /// Covariance eigenvalues are raised to at least lambda_max / this.
+  double eigenvalue_ratio = 1000.0;
+  /// Points closer than this to the sensor are dropped (m).
+  double min_range_m = 2.5;
+  /// Points farther than this are dropped (m); a positive `maxrange`
+  /// argument of insertPointCloud overrides it.
+  double max_range_m = 120.0;
+  /// p_th: a pass with Gaussian likelihood h above this is decisive: its free
+  /// evidence speaks for the whole object (C-NDT-OM) and counts as a miss in
+  /// the membership evidence.
+  double decisive_likelihood = 0.5;
+  /// A traversed cell that has no Gaussian in the map yet but is hit in this
+  /// scan is judged by the scan's own Gaussian of it. The reference updates
+  /// one local cell at a time, so a cell hit earlier in the same scan already
+  /// has a Gaussian when later rays pass it (and it loads the first scan with
+  /// no rays at all); this gives that protection independently of the order.
+  /// Off: such cells take p_miss per point, which erodes surfaces (ground,
+  /// car sides) wherever rays graze them on their first scan.
+  bool judge_new_cells_by_scan_gaussian = true;
+  /// Lower bound on p of a pass, so that eta = 0.5 with h = 1, e = 0 gives a
+  /// finite logit.
+  double min_pass_probability = 0.01;
+
+  /// The reference's experiment settings with its symmetric +-255 clamp, for
+  /// reproducing the paper.
+  static NdtSensorModel paper() {
+    NdtSensorModel m;
+    m.clamp_min_log_odds = -255.0;
+    return m;
+  }
+  /// Throws std::invalid_argument naming the first parameter out of range.
+  void validate() const;
+};
+
+}  // namespace cndt

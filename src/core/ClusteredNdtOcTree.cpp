@@ -1,0 +1,247 @@
+// ClusteredNdtOcTree: construction, settings, registration with OctoMap's
+// factory, copies, indices and OcTree overrides. The per-scan update is in
+// NdtUpdate.cpp, the file format in TreeSerialization.cpp.
+
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+
+#include <algorithm>
+#include <mutex>
+#include <stdexcept>
+
+#include "NdtUpdate.h"
+#include "TreeInternals.h"
+#include "cndt_octomap/RegisterTreeTypes.h"
+
+namespace cndt {
+
+ClusteredNdtOcTree::ClusteredNdtOcTree(double resolution)
+    : octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>(resolution),
+      internals_(std::make_unique<Internals>()) {}
+
+ClusteredNdtOcTree::ClusteredNdtOcTree(const ClusteredNdtOcTree& rhs)
+    : octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>(rhs),  // deep copy via the node's copy constructor
+      mode_(rhs.mode_),
+      sensor_model_(rhs.sensor_model_),
+      clustering_(rhs.clustering_),
+      threads_(rhs.threads_),
+      scan_count_(rhs.scan_count_),
+      last_stats_(rhs.last_stats_),
+      internals_(std::make_unique<Internals>()) {
+  clusters_.restore(rhs.clusters_.snapshot());
+  rebuildIndices();
+}
+
+ClusteredNdtOcTree& ClusteredNdtOcTree::operator=(const ClusteredNdtOcTree& rhs) {
+  if (this == &rhs) return *this;
+  ClusteredNdtOcTree copy(rhs);
+  this->clear();
+  this->setResolution(rhs.getResolution());
+  this->swapContent(copy);  // root and size
+  this->clamping_thres_min = rhs.clamping_thres_min;
+  this->clamping_thres_max = rhs.clamping_thres_max;
+  this->prob_hit_log = rhs.prob_hit_log;
+  this->prob_miss_log = rhs.prob_miss_log;
+  this->occ_prob_thres_log = rhs.occ_prob_thres_log;
+  mode_ = copy.mode_;
+  sensor_model_ = copy.sensor_model_;
+  clustering_ = copy.clustering_;
+  threads_ = copy.threads_;
+  scan_count_ = copy.scan_count_;
+  last_stats_ = copy.last_stats_;
+  std::swap(clusters_, copy.clusters_);
+  std::swap(internals_, copy.internals_);
+  return *this;
+}
+
+ClusteredNdtOcTree::~ClusteredNdtOcTree() = default;
+
+ClusteredNdtOcTree* ClusteredNdtOcTree::create() const {
+  return new ClusteredNdtOcTree(this->resolution);
+}
+
+void ClusteredNdtOcTree::setSensorModel(const NdtSensorModel& model) {
+  model.validate();
+  sensor_model_ = model;
+  // The ray model's Gaussians depend on the regularisation settings.
+  NdtUpdate::refreshAllGaussians(*this);
+}
+
+void ClusteredNdtOcTree::setClusteringSettings(const ClusteringSettings& settings) {
+  settings.validate();
+  clustering_ = settings;
+}
+
+void ClusteredNdtOcTree::setThreadCount(unsigned threads) {
+  if (threads == 0) throw std::invalid_argument("thread count must be >= 1");
+  threads_ = threads;
+}
+
+// ---- updates -------------------------------------------------------------------
+
+void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& scan,
+                                          const octomap::point3d& sensor_origin, double maxrange,
+                                          bool lazy_eval, bool discretize) {
+  if (mode_ == UpdateMode::OctoMap) {
+    // OctoMap's own update, unchanged: node for node the OcTree map.
+    octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud(
+        scan, sensor_origin, maxrange, lazy_eval, discretize);
+    last_stats_ = ScanUpdateStats{};
+    last_stats_.points_in = last_stats_.points_used = scan.size();
+    ++scan_count_;
+    return;
+  }
+  NdtUpdate(*this).run(scan, nullptr, sensor_origin, maxrange);
+}
+
+void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& points,
+                                          const std::vector<uint32_t>& labels,
+                                          const octomap::point3d& origin, double maxrange) {
+  if (labels.size() != points.size())
+    throw std::invalid_argument("insertPointCloud: " + std::to_string(points.size()) +
+                                " points but " + std::to_string(labels.size()) + " labels");
+  if (mode_ == UpdateMode::OctoMap)
+    NdtUpdate(*this).runOctoMapLabelled(points, labels.data(), origin, maxrange);
+  else
+    NdtUpdate(*this).run(points, labels.data(), origin, maxrange);
+}
+
+// ---- indices -------------------------------------------------------------------
+
+const ClusteredNdtOcTreeNode* ClusteredNdtOcTree::findCell(const octomap::OcTreeKey& key) const {
+  auto* const* node = internals_->cells.find(detail::packKey(key));
+  return node ? *node : nullptr;
+}
+
+size_t ClusteredNdtOcTree::payloadCellCount() const { return internals_->cells.size(); }
+
+void ClusteredNdtOcTree::rebuildIndices() {
+  internals_->cells.clear();
+  for (uint32_t id = 1; id < clusters_.idCapacity(); ++id) clusters_.cluster(id).members.clear();
+  if (!this->root) return;
+  for (auto it = this->begin_leafs(), end = this->end_leafs(); it != end; ++it) {
+    ClusteredNdtOcTreeNode& node = *it;
+    NdtCell* cell = node.payload();
+    if (!cell) continue;
+    const octomap::OcTreeKey key = it.getKey();
+    internals_->cells[detail::packKey(key)] = &node;
+    if (cell->cluster != 0) clusters_.addMember(cell->cluster, key);
+  }
+}
+
+size_t ClusteredNdtOcTree::memoryUsage() const {
+  return octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::memoryUsage() +
+         internals_->cells.size() * sizeof(NdtCell) + internals_->cells.memoryUsage() +
+         clusters_.memoryUsage();
+}
+
+void ClusteredNdtOcTree::clear() {
+  octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::clear();
+  internals_->cells.clear(1024);
+  clusters_.clear();
+}
+
+bool ClusteredNdtOcTree::deleteNode(const octomap::OcTreeKey& key, unsigned int depth) {
+  if (!this->root) return true;
+  if (depth == 0) depth = this->tree_depth;
+  // Forget the payload cells below the node first, so no index names a
+  // deleted node.
+  octomap::OcTreeKey min_key, max_key;
+  const unsigned shift = this->tree_depth - depth;
+  for (int a = 0; a < 3; ++a) {
+    min_key[a] = static_cast<octomap::key_type>((key[a] >> shift) << shift);
+    max_key[a] = static_cast<octomap::key_type>(min_key[a] + ((1u << shift) - 1));
+  }
+  std::vector<octomap::OcTreeKey> doomed;
+  for (auto it = this->begin_leafs_bbx(min_key, max_key), end = this->end_leafs_bbx(); it != end; ++it)
+    if (it->hasPayload()) doomed.push_back(it.getKey());
+  for (const auto& k : doomed) NdtUpdate::forgetCell(*this, k);
+  return octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::deleteNode(key, depth);
+}
+
+bool ClusteredNdtOcTree::deleteNode(const octomap::point3d& value, unsigned int depth) {
+  octomap::OcTreeKey key;
+  if (!this->coordToKeyChecked(value, key)) return false;
+  return deleteNode(key, depth);
+}
+
+bool ClusteredNdtOcTree::deleteNode(double x, double y, double z, unsigned int depth) {
+  return deleteNode(octomap::point3d(static_cast<float>(x), static_cast<float>(y),
+                                     static_cast<float>(z)),
+                    depth);
+}
+
+bool ClusteredNdtOcTree::isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const {
+  if (!octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::isNodeCollapsible(node)) return false;
+  for (unsigned i = 0; i < 8; ++i)
+    if (this->getNodeChild(node, i)->hasPayload()) return false;
+  return true;
+}
+
+namespace {
+
+bool sameSensorModel(const NdtSensorModel& a, const NdtSensorModel& b) {
+  return a.eta == b.eta && a.prob_hit == b.prob_hit && a.prob_miss == b.prob_miss &&
+         a.sensor_noise_m == b.sensor_noise_m && a.clamp_max_log_odds == b.clamp_max_log_odds &&
+         a.clamp_min_log_odds == b.clamp_min_log_odds && a.max_point_count == b.max_point_count &&
+         a.min_points_for_gaussian == b.min_points_for_gaussian &&
+         a.eigenvalue_ratio == b.eigenvalue_ratio && a.min_range_m == b.min_range_m &&
+         a.max_range_m == b.max_range_m && a.decisive_likelihood == b.decisive_likelihood &&
+         a.min_pass_probability == b.min_pass_probability &&
+         a.judge_new_cells_by_scan_gaussian == b.judge_new_cells_by_scan_gaussian;
+}
+
+bool sameClustering(const ClusteringSettings& a, const ClusteringSettings& b) {
+  return a.enabled == b.enabled && a.clusterable_classes == b.clusterable_classes &&
+         a.instance_aware == b.instance_aware && a.w_own == b.w_own && a.w_cluster == b.w_cluster &&
+         a.membership_test == b.membership_test && a.membership_prior == b.membership_prior &&
+         a.leave_threshold == b.leave_threshold && a.evidence_decay == b.evidence_decay &&
+         a.share_decisive_only == b.share_decisive_only && a.keep_ghosts == b.keep_ghosts &&
+         a.eject_new_occupant == b.eject_new_occupant;
+}
+
+bool sameClusters(const ClusterIndex& a, const ClusterIndex& b) {
+  const auto sa = a.snapshot(), sb = b.snapshot();
+  if (sa.id_capacity != sb.id_capacity || sa.live.size() != sb.live.size()) return false;
+  for (size_t i = 0; i < sa.live.size(); ++i) {
+    const auto &x = sa.live[i], &y = sb.live[i];
+    if (x.id != y.id || x.label != y.label || x.instance != y.instance) return false;
+    if (a.cluster(x.id).members.size() != b.cluster(y.id).members.size()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ClusteredNdtOcTree::operator==(const ClusteredNdtOcTree& rhs) const {
+  return mode_ == rhs.mode_ && scan_count_ == rhs.scan_count_ &&
+         sameSensorModel(sensor_model_, rhs.sensor_model_) &&
+         sameClustering(clustering_, rhs.clustering_) && sameClusters(clusters_, rhs.clusters_) &&
+         this->clamping_thres_min == rhs.clamping_thres_min &&
+         this->clamping_thres_max == rhs.clamping_thres_max &&
+         this->prob_hit_log == rhs.prob_hit_log && this->prob_miss_log == rhs.prob_miss_log &&
+         this->occ_prob_thres_log == rhs.occ_prob_thres_log &&
+         octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::operator==(rhs);
+}
+
+// ---- registration with OctoMap's factory ------------------------------------------
+
+void ClusteredNdtOcTree::registerTreeType() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // The prototype belongs to OctoMap's class-id map for the life of the
+    // process, as OcTree's own does.
+    auto* prototype = new ClusteredNdtOcTree(0.1);
+    prototype->clearKeyRays();
+    octomap::AbstractOcTree::registerTreeType(prototype);
+  });
+}
+
+void registerTreeTypes() { ClusteredNdtOcTree::registerTreeType(); }
+
+namespace {
+// Registers the type when the library is loaded (shared library, or the
+// object file pulled into a static link).
+const bool registered_at_load = (ClusteredNdtOcTree::registerTreeType(), true);
+}  // namespace
+
+}  // namespace cndt

@@ -1,0 +1,376 @@
+#include "NdtUpdate.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "TreeInternals.h"
+#include "cndt_octomap/NdtMoments.h"
+#include "cndt_octomap/RayTraversal.h"
+
+namespace cndt {
+namespace {
+
+constexpr double kFixedScale = 16777216.0;  // 2^24: log-odds to fixed point
+
+inline int64_t toFixed(double v) { return std::llround(v * kFixedScale); }
+inline double fromFixed(int64_t v) { return static_cast<double>(v) / kFixedScale; }
+inline double logit(double p) { return std::log(p / (1.0 - p)); }
+
+// Free evidence of one ray through one cell's Gaussian (NDT-OM step 3).
+struct PassResult {
+  bool counted = false;   // false: x_ML lies beyond the ray's end, no evidence
+  bool decisive = false;  // h > p_th
+  double log_odds = 0.0;  // n * logit(p)
+};
+
+PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean,
+                        const Eigen::Matrix3d& inv, const Eigen::Vector3d& origin,
+                        const Eigen::Vector3d& dir, double length, double n) {
+  PassResult r;
+  const double t = maxLikelihoodPointOnRay(origin, dir, mean, inv);
+  if (t > length) return r;
+  const Eigen::Vector3d x = origin + t * dir;
+  const Eigen::Vector3d dx = x - mean;
+  const double h = std::exp(-0.5 * dx.dot(inv * dx));       // likelihood of x_ML
+  const double s = model.sensor_noise_m + 0.5 * t / 30.0;    // range-dependent noise
+  const double to_end = length - t;                          // |x_ML - z|
+  const double e = std::exp(-to_end * to_end / (2.0 * s * s));  // x_ML explained by the hit itself
+  const double p = std::max(model.min_pass_probability, 0.5 - model.eta * h * (1.0 - e));
+  r.counted = true;
+  r.decisive = h > model.decisive_likelihood;
+  r.log_odds = n * logit(p);
+  return r;
+}
+
+void addEvidence(CellEvidence& into, const CellEvidence& from) {
+  into.pass_fx += from.pass_fx;
+  into.decisive_fx += from.decisive_fx;
+  into.miss_points += from.miss_points;
+  into.decisive_rays += from.decisive_rays;
+}
+
+}  // namespace
+
+// ---- step 2-3: rays --------------------------------------------------------------
+
+void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
+  octomap::OcTreeKey origin_key;
+  if (!tree_.coordToKeyChecked(origin_pt, origin_key)) return;  // origin outside the key space
+  const NdtSensorModel& model = tree_.sensor_model_;
+  const double res = tree_.getResolution();
+  const Eigen::Vector3d origin(origin_pt.x(), origin_pt.y(), origin_pt.z());
+  const auto& index = tree_.internals_->cells;
+
+  // The scan's own Gaussians, for cells the map has no Gaussian of yet.
+  struct ScanGaussian {
+    Eigen::Vector3d mean;
+    Eigen::Matrix3d inverse;
+  };
+  std::vector<ScanGaussian> scan_gaussians;
+  detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian
+                                                     ? grid.cells.size() + 16
+                                                     : 16);
+  if (model.judge_new_cells_by_scan_gaussian) {
+    for (const LocalNdtCell& c : grid.cells) {
+      if (c.count < model.min_points_for_gaussian) continue;
+      Eigen::Matrix3d inv;
+      if (!regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, inv))
+        continue;
+      scan_gaussians.push_back({c.mean, inv});
+      scan_gaussian_of[detail::packKey(c.key)] = static_cast<uint32_t>(scan_gaussians.size());
+    }
+  }
+
+  struct Local {
+    detail::FlatKeyMap<CellEvidence> evidence{4096};
+    size_t traversed = 0;
+  };
+  auto castRange = [&](size_t begin, size_t end, Local& local) {
+    for (size_t i = begin; i < end; ++i) {
+      const LocalNdtCell& c = grid.cells[i];
+      const Eigen::Vector3d dir_full = c.mean - origin;
+      const double length = dir_full.norm();
+      if (!(length > 1e-9)) continue;
+      const Eigen::Vector3d dir = dir_full / length;
+      const double n = c.count;
+      local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, res,
+                                         [&](const octomap::OcTreeKey& key) {
+        const uint64_t packed = detail::packKey(key);
+        auto* const* node = index.find(packed);
+        const NdtCell* cell = node ? (*node)->payload() : nullptr;
+        const uint32_t* scan_g = nullptr;
+        if (!(cell && cell->gaussian_valid) && !scan_gaussians.empty())
+          scan_g = scan_gaussian_of.find(packed);
+        if ((cell && cell->gaussian_valid) || scan_g) {
+          const PassResult pass =
+              scan_g ? passEvidence(model, scan_gaussians[*scan_g - 1].mean,
+                                    scan_gaussians[*scan_g - 1].inverse, origin, dir, length, n)
+                     : passEvidence(model, cell->moments.meanVector(),
+                                    unpackSymmetric(cell->inverse_covariance), origin, dir,
+                                    length, n);
+          if (!pass.counted) return;
+          CellEvidence& ev = local.evidence[packed];
+          if (pass.decisive) {
+            ev.decisive_fx += toFixed(pass.log_odds);
+            ++ev.decisive_rays;
+          } else {
+            ev.pass_fx += toFixed(pass.log_odds);
+          }
+        } else {
+          local.evidence[packed].miss_points += c.count;
+        }
+      });
+    }
+  };
+
+  if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
+    Local local;
+    castRange(0, grid.cells.size(), local);
+    evidence_ = std::move(local.evidence);
+    stats_.traversed_cells = local.traversed;
+    return;
+  }
+  tbb::enumerable_thread_specific<Local> locals;
+  tbb::task_arena arena(static_cast<int>(tree_.threads_));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), 64),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        castRange(r.begin(), r.end(), locals.local());
+                      });
+  });
+  // Merge into the largest map; integer sums make the order irrelevant.
+  Local* largest = nullptr;
+  for (Local& l : locals)
+    if (!largest || l.evidence.size() > largest->evidence.size()) largest = &l;
+  if (!largest) return;
+  evidence_ = std::move(largest->evidence);
+  stats_.traversed_cells = largest->traversed;
+  for (Local& l : locals) {
+    if (&l == largest) continue;
+    stats_.traversed_cells += l.traversed;
+    l.evidence.forEach([&](uint64_t k, const CellEvidence& ev) { addEvidence(evidence_[k], ev); });
+  }
+}
+
+// ---- gather: one update per touched cell, Morton order ------------------------------
+
+void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
+  const NdtSensorModel& model = tree_.sensor_model_;
+  const double logit_hit = logit(model.prob_hit);
+  const double logit_miss = logit(model.prob_miss);
+  for (size_t i = 0; i < grid.cells.size(); ++i)
+    evidence_[detail::packKey(grid.cells[i].key)].local_cell = static_cast<int32_t>(i);
+
+  const auto& index = tree_.internals_->cells;
+  updates_.clear();
+  updates_.reserve(evidence_.size());
+  evidence_.forEach([&](uint64_t packed, const CellEvidence& ev) {
+    CellUpdate u;
+    u.key = detail::unpackKey(packed);
+    u.morton = mortonCode(u.key);
+    u.other_log_odds =
+        static_cast<float>(fromFixed(ev.pass_fx) + static_cast<double>(ev.miss_points) * logit_miss);
+    u.decisive_log_odds = static_cast<float>(fromFixed(ev.decisive_fx));
+    u.decisive_rays = ev.decisive_rays;
+    u.local_cell = ev.local_cell;
+    if (ev.local_cell >= 0)
+      u.hit_log_odds = static_cast<float>(grid.cells[ev.local_cell].count * logit_hit);
+    auto* const* node = index.find(packed);
+    u.node = node ? *node : nullptr;
+    updates_.push_back(u);
+  });
+  std::sort(updates_.begin(), updates_.end(),
+            [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
+}
+
+// ---- step 5: apply in one depth-first walk ------------------------------------------
+
+void NdtUpdate::refreshGaussian(const NdtSensorModel& model, NdtCell& cell) {
+  cell.gaussian_valid = false;
+  if (cell.moments.count < static_cast<float>(model.min_points_for_gaussian)) return;
+  Eigen::Matrix3d inv;
+  if (!regularizedInverseCovariance(cell.moments.covariance(), model.eigenvalue_ratio, inv)) return;
+  cell.inverse_covariance = packSymmetric(inv);
+  cell.gaussian_valid = true;
+}
+
+void NdtUpdate::refreshAllGaussians(ClusteredNdtOcTree& tree) {
+  tree.internals_->cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
+    refreshGaussian(tree.sensor_model_, *node->payload());
+  });
+}
+
+void NdtUpdate::forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key) {
+  const uint64_t packed = detail::packKey(key);
+  auto* const* found = tree.internals_->cells.find(packed);
+  if (!found) return;
+  ClusteredNdtOcTreeNode* node = *found;
+  if (NdtCell* cell = node->payload(); cell && cell->cluster != 0) {
+    ClusterIndex& clusters = tree.clusters_;
+    const uint32_t root = clusters.find(cell->cluster);
+    clusters.removeMember(root, key);
+    if (clusters.cluster(root).members.empty()) clusters.release(root);
+  }
+  node->clearPayload();
+  tree.internals_->cells.erase(packed);
+}
+
+void NdtUpdate::mergeHit(NdtCell& cell, const LocalNdtCell& local) const {
+  const NdtSensorModel& model = tree_.sensor_model_;
+  const double old_count = cell.moments.count;
+  cell.moments.merge(local.count, local.mean, local.scatter, model.max_point_count);
+  // Labels forget at the rate the moments do, so p(l | points) describes
+  // the same points as the Gaussian.
+  const double expected = old_count + local.count;
+  if (expected > model.max_point_count && old_count > 0.0) {
+    const double kept = std::max(0.0, model.max_point_count - local.count);
+    cell.labels.scale(static_cast<float>(kept / old_count));
+  }
+  for (const auto& [label, points] : local.labels) cell.labels.add(label, static_cast<float>(points));
+  refreshGaussian(model, cell);
+}
+
+void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
+                          const LocalNdtGrid& grid, Clamp clamp) {
+  const double lo = clamp == Clamp::Ndt ? tree_.sensor_model_.clamp_min_log_odds
+                                        : static_cast<double>(tree_.clamping_thres_min);
+  const double hi = clamp == Clamp::Ndt ? tree_.sensor_model_.clamp_max_log_odds
+                                        : static_cast<double>(tree_.clamping_thres_max);
+  const float before = node.getLogOdds();
+  // OctoMap's updateNodeLogOdds: add, then clamp (in float, as OcTree does).
+  float value = before + u.ownLogOdds() + u.shared_log_odds;
+  if (value < lo) value = static_cast<float>(lo);
+  if (value > hi) value = static_cast<float>(hi);
+  node.setLogOdds(value);
+  if (value != before) ++stats_.updated_cells;
+
+  const bool occupied = tree_.isNodeOccupied(node);
+  const double gamma = tree_.clustering_.evidence_decay;
+  NdtCell* cell = node.payload();
+  if (u.local_cell >= 0 && occupied) {
+    if (!cell) {
+      cell = &node.ensurePayload();
+      tree_.internals_->cells[detail::packKey(u.key)] = &node;
+    }
+    mergeHit(*cell, grid.cells[u.local_cell]);
+    cell->hits = static_cast<float>(gamma * cell->hits + 1.0);
+    cell->passes = static_cast<float>(gamma * cell->passes);
+  } else if (cell && u.local_cell < 0 && u.decisive_rays > 0) {
+    cell->passes = static_cast<float>(gamma * cell->passes + 1.0);
+    cell->hits = static_cast<float>(gamma * cell->hits);
+  }
+  // NDT-OM step 5: a cell that is free holds no Gaussian, labels or evidence.
+  if (cell && !occupied) forgetCell(tree_, u.key);
+}
+
+void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
+                            CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid,
+                            Clamp clamp) {
+  const unsigned tree_depth = tree_.tree_depth;
+  if (depth == tree_depth) {
+    applyLeaf(*node, *begin, grid, clamp);
+    return;
+  }
+  const unsigned shift = 3u * (tree_depth - 1u - depth);
+  for (CellUpdate* it = begin; it != end;) {
+    const unsigned child = static_cast<unsigned>((it->morton >> shift) & 7u);
+    CellUpdate* next = it + 1;
+    while (next != end && ((next->morton >> shift) & 7u) == child) ++next;
+    bool created = false;
+    if (!tree_.nodeChildExists(node, child)) {
+      if (!tree_.nodeHasChildren(node) && !just_created) {
+        tree_.expandNode(node);  // a pruned node: its children inherit its value
+      } else {
+        tree_.createNodeChild(node, child);
+        created = true;
+      }
+    }
+    applyRecurs(tree_.getNodeChild(node, child), depth + 1, created, it, next, grid, clamp);
+    it = next;
+  }
+  if (!tree_.pruneNode(node)) node->updateOccupancyChildren();
+}
+
+void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
+  if (updates_.empty()) return;
+  bool created_root = false;
+  if (!tree_.root) {
+    tree_.root = new ClusteredNdtOcTreeNode();
+    ++tree_.tree_size;
+    created_root = true;
+  }
+  applyRecurs(tree_.root, 0, created_root, updates_.data(), updates_.data() + updates_.size(),
+              grid, clamp);
+}
+
+// ---- the pipelines -----------------------------------------------------------------
+
+void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
+                    const octomap::point3d& origin, double maxrange) {
+  const NdtSensorModel& model = tree_.sensor_model_;
+  LocalGridLimits limits;
+  limits.min_range_m = model.min_range_m;
+  limits.max_range_m = maxrange > 0.0 ? maxrange : model.max_range_m;
+  // 1. scan-local NDT grid
+  const LocalNdtGrid grid = buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits);
+  stats_.points_in = points.size();
+  stats_.points_used = grid.points_used;
+  stats_.points_skipped = grid.points_skipped;
+  stats_.local_cells = grid.cells.size();
+  // 2-3. one ray per local cell, evidence per traversed cell
+  castRays(grid, origin);
+  gatherUpdates(grid);
+  // 5. apply
+  applyUpdates(grid, Clamp::Ndt);
+  tree_.last_stats_ = stats_;
+  ++tree_.scan_count_;
+}
+
+void NdtUpdate::runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
+                                   const octomap::point3d& origin, double maxrange) {
+  octomap::KeySet free_cells, occupied_cells;
+  tree_.computeUpdate(points, origin, free_cells, occupied_cells, maxrange);
+  LocalGridLimits limits;
+  limits.max_range_m = maxrange;
+  const LocalNdtGrid grid = buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits);
+  detail::FlatKeyMap<int32_t> local_of(grid.cells.size() + 16);
+  for (size_t i = 0; i < grid.cells.size(); ++i)
+    local_of[detail::packKey(grid.cells[i].key)] = static_cast<int32_t>(i) + 1;
+
+  const auto& index = tree_.internals_->cells;
+  updates_.clear();
+  updates_.reserve(free_cells.size() + occupied_cells.size());
+  auto add = [&](const octomap::OcTreeKey& key, bool hit) {
+    CellUpdate u;
+    u.key = key;
+    u.morton = mortonCode(key);
+    const uint64_t packed = detail::packKey(key);
+    if (hit) {
+      u.hit_log_odds = tree_.prob_hit_log;
+      const int32_t* local = local_of.find(packed);
+      u.local_cell = local ? *local - 1 : -1;
+    } else {
+      u.other_log_odds = tree_.prob_miss_log;
+    }
+    auto* const* node = index.find(packed);
+    u.node = node ? *node : nullptr;
+    updates_.push_back(u);
+  };
+  for (const auto& k : free_cells) add(k, false);
+  for (const auto& k : occupied_cells) add(k, true);
+  std::sort(updates_.begin(), updates_.end(),
+            [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
+  stats_.points_in = points.size();
+  stats_.points_used = grid.points_used;
+  stats_.points_skipped = grid.points_skipped;
+  stats_.local_cells = grid.cells.size();
+  applyUpdates(grid, Clamp::OctoMap);
+  tree_.last_stats_ = stats_;
+  ++tree_.scan_count_;
+}
+
+}  // namespace cndt

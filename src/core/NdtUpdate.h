@@ -1,0 +1,93 @@
+#pragma once
+// The per-scan update of a ClusteredNdtOcTree in the NDT modes, one short
+// pipeline (DESIGN.md s.4):
+//   1. local NDT grid of the scan          (buildLocalNdtGrid)
+//   2. one ray per local cell, weight n    (castRays: exact 3D DDA)
+//   3. evidence per traversed cell         (passEvidence: x_ML, h, e, p)
+//   4. cluster sharing and memberships     (ClusterUpdate, c-ndt-om only)
+//   5. apply to the tree in Morton order   (applyRecurs: log-odds, Gaussians,
+//                                           labels, evidence counts, step 5)
+//   6. ghosts, region growing              (ClusterUpdate, c-ndt-om only)
+
+// OcTreeKey.h needs these first.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTreeKey.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "FlatKeyMap.h"
+#include "cndt_octomap/LocalNdtGrid.h"
+
+namespace cndt {
+
+/// Evidence of one map cell in one scan, accumulated over rays in fixed
+/// point (integers add associatively, so any thread count and any order of
+/// rays give the same bits).
+struct CellEvidence {
+  int64_t pass_fx = 0;        ///< free evidence of non-decisive passes through its Gaussian
+  int64_t decisive_fx = 0;    ///< free evidence of decisive passes (h > p_th)
+  uint32_t miss_points = 0;   ///< points of rays through it while it had no valid Gaussian
+  uint32_t decisive_rays = 0; ///< rays whose pass was decisive
+  int32_t local_cell = -1;    ///< the scan-local cell that ends here (a hit), or -1
+};
+
+/// One map cell to update, in Morton order.
+struct CellUpdate {
+  uint64_t morton = 0;
+  octomap::OcTreeKey key;
+  float hit_log_odds = 0.0f;       ///< n * logit(p_hit) of the local cell ending here
+  float decisive_log_odds = 0.0f;  ///< free evidence of decisive passes
+  float other_log_odds = 0.0f;     ///< misses and grazing passes
+  float shared_log_odds = 0.0f;    ///< w_cluster * delta_i * sum_{j != i} delta_j S_j
+  int32_t local_cell = -1;
+  uint32_t decisive_rays = 0;
+  ClusteredNdtOcTreeNode* node = nullptr;  ///< the payload cell before this scan, if any
+  bool via_cluster_only = false;   ///< not observed: updated through its cluster
+
+  float ownLogOdds() const { return hit_log_odds + decisive_log_odds + other_log_odds; }
+};
+
+class NdtUpdate {
+ public:
+  explicit NdtUpdate(ClusteredNdtOcTree& tree) : tree_(tree) {}
+
+  /// An NDT-OM / C-NDT-OM scan; labels may be null.
+  void run(const octomap::Pointcloud& points, const uint32_t* labels,
+           const octomap::point3d& origin, double maxrange);
+  /// OctoMap's occupancy update (exactly OcTree's values) plus labels and
+  /// moments collected on the endpoint cells.
+  void runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
+                          const octomap::point3d& origin, double maxrange);
+
+  /// Recomputes every cell's regularised inverse covariance (settings changed).
+  static void refreshAllGaussians(ClusteredNdtOcTree& tree);
+  /// Recomputes one cell's derived Gaussian state from its moments.
+  static void refreshGaussian(const NdtSensorModel& model, NdtCell& cell);
+  /// Removes a payload cell from the cell index and its cluster and clears
+  /// its payload (the node itself stays).
+  static void forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key);
+
+ private:
+  enum class Clamp { Ndt, OctoMap };
+
+  void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
+  void gatherUpdates(const LocalNdtGrid& grid);
+  void applyUpdates(const LocalNdtGrid& grid, Clamp clamp);
+  void applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
+                   CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid, Clamp clamp);
+  void applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u, const LocalNdtGrid& grid,
+                 Clamp clamp);
+  void mergeHit(NdtCell& cell, const LocalNdtCell& local) const;
+
+  ClusteredNdtOcTree& tree_;
+  detail::FlatKeyMap<CellEvidence> evidence_;
+  std::vector<CellUpdate> updates_;
+  ScanUpdateStats stats_;
+};
+
+}  // namespace cndt

@@ -1,0 +1,18 @@
+#pragma once
+// State of a ClusteredNdtOcTree that is derived from its nodes and rebuilt
+// on copy and load: the key -> node index of payload cells, used by the ray
+// model on every traversed voxel instead of a root-to-leaf search.
+
+#include "FlatKeyMap.h"
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+
+namespace cndt {
+
+struct ClusteredNdtOcTree::Internals {
+  /// Every leaf that holds a payload. Payload nodes are never pruned or
+  /// expanded, so their addresses stay valid until the payload is cleared
+  /// or the node deleted, and both paths update this index.
+  detail::FlatKeyMap<ClusteredNdtOcTreeNode*> cells;
+};
+
+}  // namespace cndt

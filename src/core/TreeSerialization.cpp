@@ -1,0 +1,471 @@
+// The native .ot format of ClusteredNdtOcTree. AbstractOcTree::write puts
+// OctoMap's text header first ("# Octomap OcTree file", id, size, res,
+// data); writeData then adds:
+//   "CNDTOM\r\n" magic | uint32 format version | double resolution |
+//   uint8 mode | OctoMap parameters | NDT sensor model | clustering settings |
+//   uint64 scans | cluster ids | uint8 has_root | nodes (depth first, each
+//   node's data then a child bitmask, like OcTree) | uint64 node count |
+//   uint32 CRC-32 of everything after the magic | "END\n"
+// so a reloaded map continues exactly where it stopped.
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+#include "BinaryStream.h"
+#include "CellSerialization.h"
+#include "NdtUpdate.h"
+#include "TreeInternals.h"
+#include "cndt_octomap/AtomicFile.h"
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "cndt_octomap/Errors.h"
+
+namespace cndt {
+namespace {
+
+constexpr char kMagic[8] = {'C', 'N', 'D', 'T', 'O', 'M', '\r', '\n'};
+constexpr char kTrailer[4] = {'E', 'N', 'D', '\n'};
+constexpr uint32_t kFormatVersion = 1;
+const char* const kOctomapHeader = "# Octomap OcTree file";
+
+void writeSettings(detail::BinaryWriter& w, const NdtSensorModel& m) {
+  w.put(m.eta);
+  w.put(m.prob_hit);
+  w.put(m.prob_miss);
+  w.put(m.sensor_noise_m);
+  w.put(m.clamp_max_log_odds);
+  w.put(m.clamp_min_log_odds);
+  w.put(m.max_point_count);
+  w.put(m.min_points_for_gaussian);
+  w.put(m.eigenvalue_ratio);
+  w.put(m.min_range_m);
+  w.put(m.max_range_m);
+  w.put(m.decisive_likelihood);
+  w.put(m.min_pass_probability);
+  w.put(static_cast<uint8_t>(m.judge_new_cells_by_scan_gaussian));
+}
+
+NdtSensorModel readSensorModel(detail::BinaryReader& r) {
+  NdtSensorModel m;
+  m.eta = r.get<double>("sensor model");
+  m.prob_hit = r.get<double>("sensor model");
+  m.prob_miss = r.get<double>("sensor model");
+  m.sensor_noise_m = r.get<double>("sensor model");
+  m.clamp_max_log_odds = r.get<double>("sensor model");
+  m.clamp_min_log_odds = r.get<double>("sensor model");
+  m.max_point_count = r.get<double>("sensor model");
+  m.min_points_for_gaussian = r.get<uint32_t>("sensor model");
+  m.eigenvalue_ratio = r.get<double>("sensor model");
+  m.min_range_m = r.get<double>("sensor model");
+  m.max_range_m = r.get<double>("sensor model");
+  m.decisive_likelihood = r.get<double>("sensor model");
+  m.min_pass_probability = r.get<double>("sensor model");
+  const uint8_t judge = r.get<uint8_t>("sensor model");
+  if (judge > 1) throw MapFormatError("corrupt map header: sensor model flag");
+  m.judge_new_cells_by_scan_gaussian = judge == 1;
+  return m;
+}
+
+void writeSettings(detail::BinaryWriter& w, const ClusteringSettings& c) {
+  w.put(static_cast<uint8_t>(c.enabled));
+  w.put(static_cast<uint32_t>(c.clusterable_classes.size()));
+  for (uint16_t id : c.clusterable_classes) w.put(id);
+  w.put(static_cast<uint8_t>(c.instance_aware));
+  w.put(c.w_own);
+  w.put(c.w_cluster);
+  w.put(static_cast<uint8_t>(c.membership_test));
+  w.put(c.membership_prior);
+  w.put(c.leave_threshold);
+  w.put(c.evidence_decay);
+  w.put(static_cast<uint8_t>(c.share_decisive_only));
+  w.put(static_cast<uint8_t>(c.keep_ghosts));
+  w.put(static_cast<uint8_t>(c.eject_new_occupant));
+}
+
+bool readBool(detail::BinaryReader& r, const char* what) {
+  const uint8_t v = r.get<uint8_t>(what);
+  if (v > 1) throw MapFormatError(std::string("corrupt map header: invalid ") + what);
+  return v == 1;
+}
+
+ClusteringSettings readClustering(detail::BinaryReader& r) {
+  ClusteringSettings c;
+  c.enabled = readBool(r, "clustering flag");
+  const uint32_t n = r.get<uint32_t>("clusterable classes");
+  if (n > 65536) throw MapFormatError("corrupt map header: too many clusterable classes");
+  c.clusterable_classes.resize(n);
+  for (auto& id : c.clusterable_classes) id = r.get<uint16_t>("clusterable classes");
+  c.instance_aware = readBool(r, "instance-aware flag");
+  c.w_own = r.get<double>("clustering settings");
+  c.w_cluster = r.get<double>("clustering settings");
+  const uint8_t test = r.get<uint8_t>("membership test");
+  if (test > static_cast<uint8_t>(MembershipTest::ChiSquareDensity))
+    throw MapFormatError("corrupt map header: unknown membership test");
+  c.membership_test = static_cast<MembershipTest>(test);
+  c.membership_prior = r.get<double>("clustering settings");
+  c.leave_threshold = r.get<double>("clustering settings");
+  c.evidence_decay = r.get<double>("clustering settings");
+  c.share_decisive_only = readBool(r, "update rule flag");
+  c.keep_ghosts = readBool(r, "update rule flag");
+  c.eject_new_occupant = readBool(r, "update rule flag");
+  return c;
+}
+
+// Reads OctoMap's text header without printing (OctoMap's own reader
+// reports through its logging macros).
+struct OtHeader {
+  std::string id;
+  unsigned long long size = 0;
+  double res = 0.0;
+};
+
+OtHeader readOtHeader(std::istream& s) {
+  std::string line;
+  if (!std::getline(s, line) || line.compare(0, std::strlen(kOctomapHeader), kOctomapHeader) != 0)
+    throw MapFormatError("not an OctoMap .ot file (first line is not \"" +
+                         std::string(kOctomapHeader) + "\")");
+  OtHeader h;
+  bool data = false;
+  for (int lines = 0; lines < 1000 && std::getline(s, line); ++lines) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string token;
+    ls >> token;
+    if (token == "data") {
+      data = true;
+      break;
+    }
+    if (token == "id") ls >> h.id;
+    else if (token == "size") ls >> h.size;
+    else if (token == "res") ls >> h.res;
+    if (ls.fail()) throw MapFormatError("malformed .ot header line \"" + line + "\"");
+  }
+  if (!data) throw MapFormatError("truncated .ot header (no \"data\" line)");
+  if (h.id.empty()) throw MapFormatError(".ot header has no tree id");
+  if (!(h.res > 0.0) || !std::isfinite(h.res)) throw MapFormatError(".ot header has an invalid resolution");
+  return h;
+}
+
+// The header AbstractOccupancyOcTree::writeBinaryConst writes, with the
+// tree id of the occupancy map the .bt holds.
+void writeBinaryHeader(std::ostream& s, size_t size, double res) {
+  s << "# Octomap OcTree binary file"
+    << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
+  s << "id OcTree\n";
+  s << "size " << size << "\n";
+  s << "res " << res << "\n";
+  s << "data\n";
+}
+
+}  // namespace
+
+// ---- writing -------------------------------------------------------------------
+
+std::ostream& ClusteredNdtOcTree::writeData(std::ostream& s) const {
+  s.write(kMagic, sizeof(kMagic));
+  detail::BinaryWriter w(s);
+  w.put(kFormatVersion);
+  w.put(this->resolution);
+  w.put(static_cast<uint8_t>(mode_));
+  w.put(this->clamping_thres_min);
+  w.put(this->clamping_thres_max);
+  w.put(this->prob_hit_log);
+  w.put(this->prob_miss_log);
+  w.put(this->occ_prob_thres_log);
+  writeSettings(w, sensor_model_);
+  writeSettings(w, clustering_);
+  w.put(scan_count_);
+  const ClusterIndex::Snapshot snap = clusters_.snapshot();
+  w.put(snap.id_capacity);
+  w.put(static_cast<uint32_t>(snap.live.size()));
+  for (const auto& e : snap.live) {
+    w.put(e.id);
+    w.put(e.label);
+    w.put(e.instance);
+  }
+  w.put(static_cast<uint8_t>(this->root ? 1 : 0));
+  uint64_t nodes = 0;
+  std::function<void(const ClusteredNdtOcTreeNode*)> writeRecurs =
+      [&](const ClusteredNdtOcTreeNode* node) {
+        detail::writeNodeData(w, *node);
+        ++nodes;
+        uint8_t children = 0;
+        for (unsigned i = 0; i < 8; ++i)
+          if (this->nodeChildExists(node, i)) children |= static_cast<uint8_t>(1u << i);
+        w.put(children);
+        for (unsigned i = 0; i < 8; ++i)
+          if (children & (1u << i)) writeRecurs(this->getNodeChild(node, i));
+      };
+  if (this->root) writeRecurs(this->root);
+  w.put(nodes);
+  const uint32_t crc = w.crc();
+  s.write(reinterpret_cast<const char*>(&crc), sizeof(crc));
+  s.write(kTrailer, sizeof(kTrailer));
+  return s;
+}
+
+bool ClusteredNdtOcTree::write(const std::string& filename) const {
+  writeFileAtomically(filename, [&](std::ostream& os) {
+    if (!octomap::AbstractOcTree::write(os) || !os) throw FileError(filename, "writing the map failed");
+  });
+  return true;
+}
+
+// ---- reading -------------------------------------------------------------------
+
+std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
+  clear();
+  try {
+    char magic[sizeof(kMagic)];
+    s.read(magic, sizeof(magic));
+    if (s.gcount() != static_cast<std::streamsize>(sizeof(magic)))
+      throw MapFormatError("truncated map data (no ClusteredNdtOcTree header block)");
+    if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
+      throw MapFormatError("not a ClusteredNdtOcTree data block (bad magic)");
+    detail::BinaryReader r(s);
+    const uint32_t version = r.get<uint32_t>("format version");
+    if (version != kFormatVersion)
+      throw MapFormatError("map format version " + std::to_string(version) +
+                           " is not supported (this build reads version " +
+                           std::to_string(kFormatVersion) + ")");
+    const double res = r.get<double>("resolution");
+    if (!(res > 0.0) || !std::isfinite(res)) throw MapFormatError("corrupt map header: resolution");
+    const uint8_t mode = r.get<uint8_t>("update mode");
+    if (mode > static_cast<uint8_t>(UpdateMode::ClusteredNdtOm))
+      throw MapFormatError("corrupt map header: unknown update mode");
+    float octomap_params[5];
+    for (float& p : octomap_params) {
+      p = r.get<float>("OctoMap parameters");
+      if (!std::isfinite(p)) throw MapFormatError("corrupt map header: OctoMap parameters");
+    }
+    NdtSensorModel model = readSensorModel(r);
+    ClusteringSettings clustering = readClustering(r);
+    try {
+      model.validate();
+      clustering.validate();
+    } catch (const std::invalid_argument& e) {
+      throw MapFormatError(std::string("corrupt map header: ") + e.what());
+    }
+    const uint64_t scans = r.get<uint64_t>("scan count");
+    ClusterIndex::Snapshot snap;
+    snap.id_capacity = r.get<uint32_t>("cluster ids");
+    const uint32_t live = r.get<uint32_t>("cluster ids");
+    if (snap.id_capacity < 1 || live >= snap.id_capacity)
+      throw MapFormatError("corrupt map header: cluster ids");
+    snap.live.reserve(std::min<uint32_t>(live, 1u << 20));
+    for (uint32_t i = 0; i < live; ++i) {
+      ClusterIndex::Snapshot::Entry e{};
+      e.id = r.get<uint32_t>("cluster ids");
+      e.label = r.get<uint16_t>("cluster ids");
+      e.instance = r.get<uint16_t>("cluster ids");
+      snap.live.push_back(e);
+    }
+    try {
+      clusters_.restore(snap);
+    } catch (const std::invalid_argument& e) {
+      throw MapFormatError(std::string("corrupt map header: ") + e.what());
+    }
+
+    const bool has_root = readBool(r, "root flag");
+    uint64_t nodes = 0;
+    if (has_root) {
+      this->root = new ClusteredNdtOcTreeNode();
+      std::function<void(ClusteredNdtOcTreeNode*, unsigned)> readRecurs =
+          [&](ClusteredNdtOcTreeNode* node, unsigned depth) {
+            detail::readNodeData(r, *node);
+            ++nodes;
+            if (node->hasPayload() && depth != this->tree_depth)
+              throw MapFormatError("corrupt map data: cell payload on an inner node");
+            const uint8_t children = r.get<uint8_t>("child mask");
+            if (children != 0 && depth == this->tree_depth)
+              throw MapFormatError("corrupt map data: children below the leaf level");
+            for (unsigned i = 0; i < 8; ++i)
+              if (children & (1u << i)) readRecurs(this->createNodeChild(node, i), depth + 1);
+          };
+      readRecurs(this->root, 0);
+    }
+    const uint64_t stored_nodes = r.get<uint64_t>("node count");
+    const uint32_t computed_crc = r.crc();
+    uint32_t stored_crc = 0;
+    s.read(reinterpret_cast<char*>(&stored_crc), sizeof(stored_crc));
+    char trailer[sizeof(kTrailer)];
+    s.read(trailer, sizeof(trailer));
+    if (s.gcount() != static_cast<std::streamsize>(sizeof(trailer)))
+      throw MapFormatError("truncated map data (no end marker)");
+    if (stored_nodes != nodes) throw MapFormatError("corrupt map data: node count mismatch");
+    if (stored_crc != computed_crc) throw MapFormatError("corrupt map data: checksum mismatch");
+    if (std::memcmp(trailer, kTrailer, sizeof(kTrailer)) != 0)
+      throw MapFormatError("corrupt map data: bad end marker");
+
+    this->setResolution(res);
+    mode_ = static_cast<UpdateMode>(mode);
+    this->clamping_thres_min = octomap_params[0];
+    this->clamping_thres_max = octomap_params[1];
+    this->prob_hit_log = octomap_params[2];
+    this->prob_miss_log = octomap_params[3];
+    this->occ_prob_thres_log = octomap_params[4];
+    sensor_model_ = model;
+    clustering_ = clustering;
+    scan_count_ = scans;
+    this->tree_size = static_cast<size_t>(nodes);
+    this->size_changed = true;
+    rebuildIndices();
+    // Every cluster id a cell names must be a live cluster of the header.
+    bool clusters_ok = true;
+    internals_->cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
+      NdtCell& cell = *node->payload();
+      if (cell.cluster != 0 && !clusters_.isLive(cell.cluster)) clusters_ok = false;
+      NdtUpdate::refreshGaussian(sensor_model_, cell);
+    });
+    if (!clusters_ok) throw MapFormatError("corrupt map data: a cell names an unknown cluster");
+    for (const auto& e : snap.live)
+      if (clusters_.cluster(e.id).members.empty())
+        throw MapFormatError("corrupt map data: a cluster without members");
+  } catch (const MapFormatError&) {
+    clear();
+    s.setstate(std::ios::failbit);
+    throw;
+  }
+  return s;
+}
+
+ClusteredNdtOcTree::ClusteredNdtOcTree(const std::string& ot_file) : ClusteredNdtOcTree(0.1) {
+  std::ifstream in(ot_file, std::ios::binary);
+  if (!in.is_open()) throw FileError(ot_file, "cannot open the map file");
+  try {
+    const OtHeader h = readOtHeader(in);
+    if (h.id != getTreeType())
+      throw MapFormatError("the map is an octomap::" + h.id + ", not a ClusteredNdtOcTree (" +
+                           "convert it with `cndt map` or read it with octomap::AbstractOcTree::read)");
+    this->setResolution(h.res);
+    readData(in);
+  } catch (const MapFormatError& e) {
+    throw MapFormatError(ot_file + ": " + e.what());
+  }
+}
+
+std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(const std::string& ot_file) {
+  return std::make_unique<ClusteredNdtOcTree>(ot_file);
+}
+
+// ---- .bt export without touching the map ------------------------------------------
+
+bool ClusteredNdtOcTree::writeBinary(const std::string& filename) const {
+  writeFileAtomically(filename, [&](std::ostream& os) {
+    if (!writeBinary(os) || !os) throw FileError(filename, "writing the .bt map failed");
+  });
+  return true;
+}
+
+bool ClusteredNdtOcTree::writeBinary(std::ostream& s) const {
+  // OcTree::writeBinary runs toMaxLikelihood() and prune() on the live tree,
+  // then writes it. This writes the same bytes from a read-only walk:
+  // prune() collapses, for depth = 15 down to 1, every node whose eight
+  // children are leaves of equal value, and stops at the first depth where it
+  // collapsed nothing. After toMaxLikelihood leaves differ only in their
+  // occupancy, so a node collapses iff its children are (now) leaves with
+  // the same occupancy.
+  const unsigned max_depth = this->tree_depth;
+  std::unordered_map<const ClusteredNdtOcTreeNode*, bool> collapses;  // node -> its occupancy
+  std::vector<size_t> collapsed_at(max_depth + 1, 0);
+  // Returns 0 free leaf, 1 occupied leaf, 2 inner (after virtual pruning).
+  std::function<int(const ClusteredNdtOcTreeNode*, unsigned)> evaluate =
+      [&](const ClusteredNdtOcTreeNode* node, unsigned depth) -> int {
+    if (!this->nodeHasChildren(node)) return this->isNodeOccupied(node) ? 1 : 0;
+    int state = -1;
+    bool uniform = true;
+    for (unsigned i = 0; i < 8; ++i) {
+      if (!this->nodeChildExists(node, i)) {
+        uniform = false;
+        continue;
+      }
+      const int c = evaluate(this->getNodeChild(node, i), depth + 1);
+      if (c == 2 || (state >= 0 && c != state)) uniform = false;
+      state = c;
+    }
+    if (uniform && depth > 0) {
+      collapses[node] = state == 1;
+      ++collapsed_at[depth];
+      return state;
+    }
+    return 2;
+  };
+  if (this->root) evaluate(this->root, 0);
+  unsigned stop_depth = 0;  // prune() stops at the first depth it collapses nothing
+  for (unsigned d = max_depth - 1; d > 0; --d)
+    if (collapsed_at[d] == 0) {
+      stop_depth = d;
+      break;
+    }
+  auto virtualLeaf = [&](const ClusteredNdtOcTreeNode* node, unsigned depth, bool& occupied) {
+    if (!this->nodeHasChildren(node)) {
+      occupied = this->isNodeOccupied(node);
+      return true;
+    }
+    auto it = collapses.find(node);
+    if (it == collapses.end() || depth <= stop_depth) return false;
+    occupied = it->second;
+    return true;
+  };
+  std::function<void(const ClusteredNdtOcTreeNode*, unsigned)> writeRecurs =
+      [&](const ClusteredNdtOcTreeNode* node, unsigned depth) {
+        uint8_t bits[2] = {0, 0};
+        for (unsigned i = 0; i < 8; ++i) {
+          if (!this->nodeChildExists(node, i)) continue;
+          bool occupied = false;
+          const bool leaf = virtualLeaf(this->getNodeChild(node, i), depth + 1, occupied);
+          // OctoMap's 2-bit child codes: 11 inner, 01 occupied leaf, 10 free leaf
+          // (bit i*2 first), in two bytes for children 0-3 and 4-7.
+          const unsigned b = (i % 4) * 2;
+          uint8_t& byte = bits[i / 4];
+          if (!leaf)
+            byte |= static_cast<uint8_t>(3u << b);
+          else if (occupied)
+            byte |= static_cast<uint8_t>(2u << b);
+          else
+            byte |= static_cast<uint8_t>(1u << b);
+        }
+        s.write(reinterpret_cast<const char*>(bits), 2);
+        for (unsigned i = 0; i < 8; ++i) {
+          if (!this->nodeChildExists(node, i)) continue;
+          bool occupied = false;
+          const ClusteredNdtOcTreeNode* child = this->getNodeChild(node, i);
+          if (!virtualLeaf(child, depth + 1, occupied)) writeRecurs(child, depth + 1);
+        }
+      };
+  // The header OctoMap's writeBinary writes, with the node count of the
+  // pruned tree it would have written.
+  size_t pruned_size = 0;
+  std::function<void(const ClusteredNdtOcTreeNode*, unsigned)> countRecurs =
+      [&](const ClusteredNdtOcTreeNode* node, unsigned depth) {
+        ++pruned_size;
+        bool occupied = false;
+        if (virtualLeaf(node, depth, occupied)) return;
+        for (unsigned i = 0; i < 8; ++i)
+          if (this->nodeChildExists(node, i)) countRecurs(this->getNodeChild(node, i), depth + 1);
+      };
+  if (this->root) countRecurs(this->root, 0);
+  writeBinaryHeader(s, pruned_size, this->getResolution());
+  if (this->root) writeRecurs(this->root, 0);
+  return s.good();
+}
+
+bool ClusteredNdtOcTree::writeBinaryConst(const std::string& filename) const {
+  writeFileAtomically(filename, [&](std::ostream& os) {
+    if (!writeBinaryConst(os)) throw FileError(filename, "writing the .bt map failed");
+  });
+  return true;
+}
+
+bool ClusteredNdtOcTree::writeBinaryConst(std::ostream& s) const {
+  writeBinaryHeader(s, this->size(), this->getResolution());
+  this->writeBinaryData(s);
+  return s.good();
+}
+
+}  // namespace cndt
