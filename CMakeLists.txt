@@ -12,6 +12,7 @@ option(CNDT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CNDT_BUILD_BENCHMARKS "Build the benchmarks in bench/ (Google Benchmark)" ON)
 option(CNDT_BUILD_TOOLS "Build the cndt command" ON)
 option(CNDT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(CNDT_SKIP_MODULES "" CACHE STRING "Modules (io, sim, eval, localization) not to build, for partial builds")
 set(CNDT_SANITIZERS "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
 set(CMAKE_CXX_STANDARD 17)

@@ -1,1 +1,8 @@
-# benchmarks
+find_package(benchmark REQUIRED)
+
+# Per-scan update time and map memory of every mode against octomap::OcTree
+# on the real KITTI scans, in one executable, with a ratio table at the end.
+add_executable(bench_update bench_update.cpp BenchData.cpp)
+target_link_libraries(bench_update PRIVATE cndt_octomap cndt_octomap_io benchmark::benchmark)
+target_compile_definitions(bench_update PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
+cndt_set_warnings(bench_update)

@@ -130,7 +130,9 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   size_t memoryUsage() const override;
   void clear() override;
   /// Hides OcTreeBaseImpl::deleteNode so the cell and cluster indices stay
-  /// consistent with the nodes.
+  /// consistent with the nodes, and deletes whole subtrees correctly
+  /// (OctoMap 1.9's own deleteNode leaves an emptied parent's child array
+  /// behind, which aborts on the assertion in ~OcTreeDataNode).
   bool deleteNode(const octomap::OcTreeKey& key, unsigned int depth = 0);
   bool deleteNode(const octomap::point3d& value, unsigned int depth = 0);
   bool deleteNode(double x, double y, double z, unsigned int depth = 0);
@@ -156,6 +158,9 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
  private:
   friend class NdtUpdate;
   void rebuildIndices();
+  bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
+                           const octomap::OcTreeKey& key);
+  void deleteChildren(ClusteredNdtOcTreeNode* node);
   void insertNdtScan(const octomap::Pointcloud& points, const uint32_t* labels,
                      const octomap::point3d& origin, double maxrange);
   void insertOctoMapLabelledScan(const octomap::Pointcloud& points,

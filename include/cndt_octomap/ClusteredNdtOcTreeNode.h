@@ -16,7 +16,11 @@
 
 namespace cndt {
 
+class ClusteredNdtOcTree;
+
 class ClusteredNdtOcTreeNode : public octomap::OcTreeNode {
+  friend class ClusteredNdtOcTree;  // frees emptied child arrays (see deleteNode)
+
  public:
   ClusteredNdtOcTreeNode() = default;
   /// Deep copy of the node, its payload and all its children, each child as

@@ -155,7 +155,42 @@ bool ClusteredNdtOcTree::deleteNode(const octomap::OcTreeKey& key, unsigned int 
   for (auto it = this->begin_leafs_bbx(min_key, max_key), end = this->end_leafs_bbx(); it != end; ++it)
     if (it->hasPayload()) doomed.push_back(it.getKey());
   for (const auto& k : doomed) NdtUpdate::forgetCell(*this, k);
-  return octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::deleteNode(key, depth);
+  deleteNodeRecursive(this->root, 0, depth, key);
+  return true;
+}
+
+void ClusteredNdtOcTree::deleteChildren(ClusteredNdtOcTreeNode* node) {
+  if (!node->children) return;
+  for (unsigned i = 0; i < 8; ++i) {
+    if (!this->nodeChildExists(node, i)) continue;
+    deleteChildren(this->getNodeChild(node, i));
+    this->deleteNodeChild(node, i);
+  }
+  delete[] node->children;
+  node->children = nullptr;
+}
+
+bool ClusteredNdtOcTree::deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth,
+                                             unsigned max_depth, const octomap::OcTreeKey& key) {
+  if (depth >= max_depth) return true;
+  const unsigned pos = octomap::computeChildIdx(key, static_cast<int>(this->tree_depth - 1 - depth));
+  if (!this->nodeChildExists(node, pos)) {
+    if (!this->nodeHasChildren(node) && node != this->root)
+      this->expandNode(node);  // a pruned node: delete one part of it
+    else
+      return false;
+  }
+  ClusteredNdtOcTreeNode* child = this->getNodeChild(node, pos);
+  if (!deleteNodeRecursive(child, depth + 1, max_depth, key)) return false;
+  deleteChildren(child);
+  this->deleteNodeChild(node, pos);
+  if (!this->nodeHasChildren(node)) {
+    delete[] node->children;
+    node->children = nullptr;
+    return true;  // an emptied inner node goes too, as in OctoMap
+  }
+  node->updateOccupancyChildren();
+  return false;
 }
 
 bool ClusteredNdtOcTree::deleteNode(const octomap::point3d& value, unsigned int depth) {

@@ -1,0 +1,237 @@
+// Per-scan update time and map memory of every update mode against
+// octomap::OcTree::insertPointCloud, on the same real KITTI scans, at 0.6 m
+// and 0.2 m, range 2.5-120 m, in one run. Prints Google Benchmark's table,
+// then the ratios to OcTree that the README and the issues quote.
+//
+//   build/bench/bench_update                  # everything (a few minutes)
+//   build/bench/bench_update --quick          # 0.6 m only
+//
+// OcTree is given the points already cut to 2.5-120 m (it has no minimum
+// range); the NDT modes cut them themselves, inside the timed update.
+
+#include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "BenchData.h"
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+
+namespace cndt::bench {
+namespace {
+
+enum class Structure { OcTree, OcTreeDiscretize, OctoMapMode, NdtOm, ClusteredNdtOm };
+
+const char* nameOf(Structure s) {
+  switch (s) {
+    case Structure::OcTree: return "OcTree";
+    case Structure::OcTreeDiscretize: return "OcTree-discretize";
+    case Structure::OctoMapMode: return "octomap";
+    case Structure::NdtOm: return "ndt-om";
+    case Structure::ClusteredNdtOm: return "c-ndt-om";
+  }
+  return "?";
+}
+
+// A map of one structure that scans can be fed to, one at a time.
+class AnyMap {
+ public:
+  AnyMap(Structure s, double res, unsigned threads) : s_(s) {
+    if (s == Structure::OcTree || s == Structure::OcTreeDiscretize) {
+      octree_ = std::make_unique<octomap::OcTree>(res);
+    } else {
+      tree_ = std::make_unique<ClusteredNdtOcTree>(res);
+      tree_->setThreadCount(threads);
+      tree_->setUpdateMode(s == Structure::OctoMapMode ? UpdateMode::OctoMap
+                           : s == Structure::NdtOm     ? UpdateMode::NdtOm
+                                                       : UpdateMode::ClusteredNdtOm);
+    }
+  }
+  void insert(const ScanSet& set, size_t i) {
+    switch (s_) {
+      case Structure::OcTree:
+        octree_->insertPointCloud(set.points_in_range[i], set.origins[i], 120.0, false, false);
+        break;
+      case Structure::OcTreeDiscretize:
+        octree_->insertPointCloud(set.points_in_range[i], set.origins[i], 120.0, false, true);
+        break;
+      case Structure::OctoMapMode:
+        tree_->insertPointCloud(set.points_in_range[i], set.origins[i], 120.0, false, false);
+        break;
+      case Structure::NdtOm:
+      case Structure::ClusteredNdtOm:
+        if (set.labels[i].empty())
+          tree_->insertPointCloud(set.points[i], set.origins[i]);
+        else
+          tree_->insertPointCloud(set.points[i], set.labels[i], set.origins[i]);
+        break;
+    }
+  }
+  size_t memoryUsage() const { return octree_ ? octree_->memoryUsage() : tree_->memoryUsage(); }
+  size_t nodes() const { return octree_ ? octree_->size() : tree_->size(); }
+
+ private:
+  Structure s_;
+  std::unique_ptr<octomap::OcTree> octree_;
+  std::unique_ptr<ClusteredNdtOcTree> tree_;
+};
+
+struct Config {
+  const ScanSet* set;
+  Structure structure;
+  double res;
+  unsigned threads;
+  std::string key() const {
+    char b[160];
+    std::snprintf(b, sizeof(b), "%s/%.1fm/%s/threads:%u", set == &kittiLabelledScans() ? "labelled" : "kitti",
+                  res, nameOf(structure), threads);
+    return b;
+  }
+};
+
+// Steady state: the map first takes every scan once, then each iteration
+// inserts the next scan of the cycle into the growing map.
+void runUpdate(benchmark::State& state, Config c) {
+  AnyMap map(c.structure, c.res, c.threads);
+  const ScanSet& set = *c.set;
+  for (size_t i = 0; i < set.points.size(); ++i) map.insert(set, i);
+  size_t next = 0;
+  for (auto _ : state) {
+    map.insert(set, next);
+    next = (next + 1) % set.points.size();
+  }
+  state.counters["points/scan"] = static_cast<double>(set.totalPoints()) / set.points.size();
+  state.counters["nodes"] = static_cast<double>(map.nodes());
+}
+
+// Builds the map from every scan once in a child process and returns
+// {memoryUsage(), peak RSS growth} so that each structure's peak stands alone.
+std::pair<size_t, size_t> measureMemory(const Config& c) {
+  int fds[2];
+  if (pipe(fds) != 0) return {0, 0};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const size_t before = currentRssBytes();
+    size_t result[2] = {0, 0};
+    {
+      AnyMap map(c.structure, c.res, c.threads);
+      for (size_t i = 0; i < c.set->points.size(); ++i) map.insert(*c.set, i);
+      result[0] = map.memoryUsage();
+      result[1] = peakRssBytes() > before ? peakRssBytes() - before : 0;
+    }
+    if (write(fds[1], result, sizeof(result)) != sizeof(result)) _exit(1);
+    _exit(0);
+  }
+  close(fds[1]);
+  size_t result[2] = {0, 0};
+  const ssize_t got = read(fds[0], result, sizeof(result));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (got != sizeof(result)) return {0, 0};
+  return {result[0], result[1]};
+}
+
+class CollectingReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> ms_per_scan;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      ms_per_scan[r.benchmark_name()] = r.GetAdjustedRealTime() /
+                                        (r.time_unit == benchmark::kMillisecond ? 1.0 : 1e6);
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+}  // namespace
+}  // namespace cndt::bench
+
+int main(int argc, char** argv) {
+  using namespace cndt::bench;
+  bool quick = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0)
+      quick = true;
+    else
+      args.push_back(argv[i]);
+  }
+  int bench_argc = static_cast<int>(args.size());
+  benchmark::Initialize(&bench_argc, args.data());
+
+  const ScanSet& kitti = kittiScans();
+  const ScanSet& labelled = kittiLabelledScans();
+  std::vector<Config> configs;
+  std::vector<double> resolutions = quick ? std::vector<double>{0.6} : std::vector<double>{0.6, 0.2};
+  for (double res : resolutions) {
+    for (Structure s : {Structure::OcTree, Structure::OcTreeDiscretize, Structure::OctoMapMode})
+      configs.push_back({&kitti, s, res, 1});
+    for (unsigned threads : {1u, 2u}) configs.push_back({&kitti, Structure::NdtOm, res, threads});
+    // c-ndt-om needs labels: frames 0-2 with their ground truth, and the
+    // baselines on those same scans.
+    configs.push_back({&labelled, Structure::OcTreeDiscretize, res, 1});
+    for (unsigned threads : {1u, 2u}) {
+      configs.push_back({&labelled, Structure::NdtOm, res, threads});
+      configs.push_back({&labelled, Structure::ClusteredNdtOm, res, threads});
+    }
+  }
+  for (const Config& c : configs) {
+    const int iterations = c.res < 0.5 ? 6 : 18;
+    benchmark::RegisterBenchmark(("update/" + c.key()).c_str(), runUpdate, c)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(iterations)
+        ->UseRealTime();
+  }
+  CollectingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  auto ms = [&](const Config& c) {
+    auto it = reporter.ms_per_scan.find("update/" + c.key() + "/iterations:" +
+                                        std::to_string(c.res < 0.5 ? 6 : 18) + "/real_time");
+    return it == reporter.ms_per_scan.end() ? 0.0 : it->second;
+  };
+  std::printf("\n## Per-scan update time (ms) and ratio to OcTree on the same scans\n\n");
+  std::printf("| scans | res | structure | threads | ms/scan | / OcTree | / OcTree discretize |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const Config& c : configs) {
+    const double t = ms(c);
+    const double base = ms({&kitti, Structure::OcTree, c.res, 1});
+    const double base_disc = ms({c.set, Structure::OcTreeDiscretize, c.res, 1});
+    std::printf("| %s | %.1f | %s | %u | %.1f | %s | %.2f |\n",
+                c.set == &kitti ? "kitti 0-5" : "labelled 0-2", c.res, nameOf(c.structure),
+                c.threads, t,
+                c.set == &kitti && base > 0 ? std::to_string(t / base).substr(0, 4).c_str() : "-",
+                base_disc > 0 ? t / base_disc : 0.0);
+  }
+  std::printf("\n## Map memory after all scans (fresh process per structure)\n\n");
+  std::printf("| scans | res | structure | memoryUsage() MB | / OcTree | peak RSS growth MB | / OcTree |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (double res : resolutions) {
+    const auto base = measureMemory({&kitti, Structure::OcTree, res, 1});
+    const auto base_l = measureMemory({&labelled, Structure::OcTree, res, 1});
+    for (const Config& c : std::vector<Config>{{&kitti, Structure::OcTree, res, 1},
+                                               {&kitti, Structure::OctoMapMode, res, 1},
+                                               {&kitti, Structure::NdtOm, res, 1},
+                                               {&labelled, Structure::OcTree, res, 1},
+                                               {&labelled, Structure::NdtOm, res, 1},
+                                               {&labelled, Structure::ClusteredNdtOm, res, 1}}) {
+      const auto m = measureMemory(c);
+      const auto& b = c.set == &kitti ? base : base_l;
+      std::printf("| %s | %.1f | %s | %.2f | %.2f | %.1f | %.2f |\n",
+                  c.set == &kitti ? "kitti 0-5" : "labelled 0-2", res, nameOf(c.structure),
+                  m.first / 1e6, b.first ? double(m.first) / b.first : 0.0, m.second / 1e6,
+                  b.second ? double(m.second) / b.second : 0.0);
+    }
+  }
+  benchmark::Shutdown();
+  return 0;
+}
