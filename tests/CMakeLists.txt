@@ -46,8 +46,13 @@ add_test(NAME TreeTypeRegistration.AnyLinkage
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/linking-work -P ${CMAKE_CURRENT_SOURCE_DIR}/linking/run.cmake)
 
 # ---- the installed package works from another project ------------------------------
+set(CNDT_CONSUMER_FLAGS "")
+if(CNDT_SANITIZERS)
+  set(CNDT_CONSUMER_FLAGS "-fsanitize=${CNDT_SANITIZERS}")  # a sanitized library needs a sanitized program
+endif()
 add_test(NAME Package.ConsumerProjectBuildsAgainstInstall
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    "-DFLAGS=${CNDT_CONSUMER_FLAGS}"
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(Package.ConsumerProjectBuildsAgainstInstall PROPERTIES TIMEOUT 600)
 

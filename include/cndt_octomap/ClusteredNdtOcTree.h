@@ -157,6 +157,7 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
  private:
   friend class NdtUpdate;
+  friend class ClusterUpdate;
   void rebuildIndices();
   bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
                            const octomap::OcTreeKey& key);

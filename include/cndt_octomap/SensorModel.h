@@ -40,6 +40,14 @@ struct NdtSensorModel {
   /// evidence speaks for the whole object (C-NDT-OM) and counts as a miss in
   /// the membership evidence.
   double decisive_likelihood = 0.5;
+  /// Decisive means h (1 - e) > p_th rather than the paper's h > p_th. A ray
+  /// that grazes a cell's Gaussian just before its own endpoint (e ~ 1) has
+  /// p ~ 0.5: it says nothing about the cell being empty, yet with h > p_th
+  /// alone it counts as a miss in the membership evidence. On car roofs
+  /// such grazing passes lowered the memberships of cells that, hidden
+  /// later, then kept a departed car in the map for 7 extra scans
+  /// (README, "Decisive passes").
+  bool decisive_needs_free_evidence = true;
   /// A traversed cell that has no Gaussian in the map yet but is hit in this
   /// scan is judged by the scan's own Gaussian of it. The reference updates
   /// one local cell at a time, so a cell hit earlier in the same scan already
@@ -52,11 +60,14 @@ struct NdtSensorModel {
   /// finite logit.
   double min_pass_probability = 0.01;
 
-  /// The reference's experiment settings with its symmetric +-255 clamp, for
-  /// reproducing the paper.
+  /// The reference's experiment settings, for reproducing the paper: its
+  /// symmetric +-255 clamp and the paper's decisive test h > p_th. (New
+  /// cells stay judged by the scan's Gaussian: the order-independent form of
+  /// the reference's one-local-cell-at-a-time update.)
   static NdtSensorModel paper() {
     NdtSensorModel m;
     m.clamp_min_log_odds = -255.0;
+    m.decisive_needs_free_evidence = false;
     return m;
   }
   /// Throws std::invalid_argument naming the first parameter out of range.

@@ -4,10 +4,12 @@ set(CNDT_CORE_SOURCES
   AtomicFile.cpp
   BinaryStream.cpp
   ClusterIndex.cpp
+  ClusterUpdate.cpp
   ClusteredNdtOcTree.cpp
   ClusteredNdtOcTreeNode.cpp
   LabelHistogram.cpp
   LocalNdtGrid.cpp
+  Membership.cpp
   NdtMoments.cpp
   NdtUpdate.cpp
   SemanticKittiLabels.cpp

@@ -222,7 +222,8 @@ bool sameSensorModel(const NdtSensorModel& a, const NdtSensorModel& b) {
          a.eigenvalue_ratio == b.eigenvalue_ratio && a.min_range_m == b.min_range_m &&
          a.max_range_m == b.max_range_m && a.decisive_likelihood == b.decisive_likelihood &&
          a.min_pass_probability == b.min_pass_probability &&
-         a.judge_new_cells_by_scan_gaussian == b.judge_new_cells_by_scan_gaussian;
+         a.judge_new_cells_by_scan_gaussian == b.judge_new_cells_by_scan_gaussian &&
+         a.decisive_needs_free_evidence == b.decisive_needs_free_evidence;
 }
 
 bool sameClustering(const ClusteringSettings& a, const ClusteringSettings& b) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ClusterUpdate.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/NdtMoments.h"
 #include "cndt_octomap/RayTraversal.h"
@@ -41,7 +42,9 @@ PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean
   const double e = std::exp(-to_end * to_end / (2.0 * s * s));  // x_ML explained by the hit itself
   const double p = std::max(model.min_pass_probability, 0.5 - model.eta * h * (1.0 - e));
   r.counted = true;
-  r.decisive = h > model.decisive_likelihood;
+  // Decisive: the ray passed through the Gaussian where the hit does not
+  // explain it (h (1 - e) > p_th), i.e. its free evidence is strong.
+  r.decisive = (model.decisive_needs_free_evidence ? h * (1.0 - e) : h) > model.decisive_likelihood;
   r.log_odds = n * logit(p);
   return r;
 }
@@ -242,7 +245,7 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
                                         : static_cast<double>(tree_.clamping_thres_max);
   const float before = node.getLogOdds();
   // OctoMap's updateNodeLogOdds: add, then clamp (in float, as OcTree does).
-  float value = before + u.ownLogOdds() + u.shared_log_odds;
+  float value = before + u.own_weight * u.ownLogOdds() + u.shared_log_odds;
   if (value < lo) value = static_cast<float>(lo);
   if (value > hi) value = static_cast<float>(hi);
   node.setLogOdds(value);
@@ -251,20 +254,34 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
   const bool occupied = tree_.isNodeOccupied(node);
   const double gamma = tree_.clustering_.evidence_decay;
   NdtCell* cell = node.payload();
+  const bool created = u.local_cell >= 0 && occupied && !cell;
   if (u.local_cell >= 0 && occupied) {
     if (!cell) {
       cell = &node.ensurePayload();
       tree_.internals_->cells[detail::packKey(u.key)] = &node;
     }
     mergeHit(*cell, grid.cells[u.local_cell]);
-    cell->hits = static_cast<float>(gamma * cell->hits + 1.0);
-    cell->passes = static_cast<float>(gamma * cell->passes);
+  }
+  // Recent evidence counts (DESIGN.md s.5): a hit, or a decisive pass
+  // without a hit. Members got theirs from the cluster step already.
+  if (cell && u.counts_given) {
+    cell->hits = u.new_hits;
+    cell->passes = u.new_passes;
+  } else if (cell && u.local_cell >= 0 && occupied) {
+    cell->hits = static_cast<float>(created ? 1.0 : gamma * cell->hits + 1.0);
+    cell->passes = static_cast<float>(created ? 0.0 : gamma * cell->passes);
   } else if (cell && u.local_cell < 0 && u.decisive_rays > 0) {
     cell->passes = static_cast<float>(gamma * cell->passes + 1.0);
     cell->hits = static_cast<float>(gamma * cell->hits);
   }
-  // NDT-OM step 5: a cell that is free holds no Gaussian, labels or evidence.
-  if (cell && !occupied) forgetCell(tree_, u.key);
+  if (cell && !occupied) {
+    // Rule 2: a vacated member stays as a ghost (Gaussian and membership
+    // kept) while its cluster may still have occupied members; the cluster
+    // step clears ghosts once none remains. Everything else follows NDT-OM
+    // step 5: a free cell holds no Gaussian, labels or evidence.
+    const bool ghost = cell->cluster != 0 && clusteringActive(tree_) && tree_.clustering_.keep_ghosts;
+    if (!ghost) forgetCell(tree_, u.key);
+  }
 }
 
 void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
@@ -324,10 +341,24 @@ void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
   // 2-3. one ray per local cell, evidence per traversed cell
   castRays(grid, origin);
   gatherUpdates(grid);
-  // 5. apply
-  applyUpdates(grid, Clamp::Ndt);
-  tree_.last_stats_ = stats_;
   ++tree_.scan_count_;
+  if (clusteringActive(tree_)) {
+    ClusterUpdate clusters(*this, grid);
+    // 4. memberships and the evidence each object shares (eq. Delta l_i)
+    clusters.shareEvidence();
+    // 5. apply
+    applyUpdates(grid, Clamp::Ndt);
+    // 6. ghosts of vacated objects, region growing, canonical cluster ids
+    clusters.afterApply();
+  } else {
+    applyUpdates(grid, Clamp::Ndt);
+  }
+  tree_.last_stats_ = stats_;
+}
+
+bool NdtUpdate::clusteringActive(const ClusteredNdtOcTree& tree) {
+  return tree.mode_ == UpdateMode::ClusteredNdtOm && tree.clustering_.enabled &&
+         tree.clustering_.w_cluster > 0.0;
 }
 
 void NdtUpdate::runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,

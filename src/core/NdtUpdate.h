@@ -48,6 +48,11 @@ struct CellUpdate {
   uint32_t decisive_rays = 0;
   ClusteredNdtOcTreeNode* node = nullptr;  ///< the payload cell before this scan, if any
   bool via_cluster_only = false;   ///< not observed: updated through its cluster
+  float own_weight = 1.0f;         ///< w_own for cluster members, 1 elsewhere
+  // Set by the cluster step for members (the counts feed the membership
+  // test before the update is applied):
+  bool counts_given = false;
+  float new_hits = 0.0f, new_passes = 0.0f;
 
   float ownLogOdds() const { return hit_log_odds + decisive_log_odds + other_log_odds; }
 };
@@ -59,6 +64,9 @@ class NdtUpdate {
   /// An NDT-OM / C-NDT-OM scan; labels may be null.
   void run(const octomap::Pointcloud& points, const uint32_t* labels,
            const octomap::point3d& origin, double maxrange);
+  /// Whether the C-NDT-OM cluster step runs: mode c-ndt-om, clustering
+  /// enabled and w_cluster > 0 (otherwise the update is exactly NDT-OM's).
+  static bool clusteringActive(const ClusteredNdtOcTree& tree);
   /// OctoMap's occupancy update (exactly OcTree's values) plus labels and
   /// moments collected on the endpoint cells.
   void runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
@@ -75,6 +83,7 @@ class NdtUpdate {
  private:
   enum class Clamp { Ndt, OctoMap };
 
+  friend class ClusterUpdate;
   void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
   void gatherUpdates(const LocalNdtGrid& grid);
   void applyUpdates(const LocalNdtGrid& grid, Clamp clamp);

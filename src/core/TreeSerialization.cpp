@@ -59,6 +59,7 @@ void writeSettings(detail::BinaryWriter& w, const NdtSensorModel& m) {
   w.put(m.decisive_likelihood);
   w.put(m.min_pass_probability);
   w.put(static_cast<uint8_t>(m.judge_new_cells_by_scan_gaussian));
+  w.put(static_cast<uint8_t>(m.decisive_needs_free_evidence));
 }
 
 NdtSensorModel readSensorModel(detail::BinaryReader& r) {
@@ -79,6 +80,9 @@ NdtSensorModel readSensorModel(detail::BinaryReader& r) {
   const uint8_t judge = r.get<uint8_t>("sensor model");
   if (judge > 1) throw MapFormatError("corrupt map header: sensor model flag");
   m.judge_new_cells_by_scan_gaussian = judge == 1;
+  const uint8_t decisive = r.get<uint8_t>("sensor model");
+  if (decisive > 1) throw MapFormatError("corrupt map header: sensor model flag");
+  m.decisive_needs_free_evidence = decisive == 1;
   return m;
 }
 

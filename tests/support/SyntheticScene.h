@@ -105,11 +105,23 @@ inline Scan castScan(const Scene& scene, const Eigen::Vector3d& origin,
   return scan;
 }
 
-/// A car-sized box (4.4 x 1.8 x 1.5 m) centred at (x, y) on the ground.
+/// A car-sized box (4.4 x 1.8 m, from 0.35 m ground clearance up to 1.5 m)
+/// centred at (x, y).
 inline Box carBox(double x, double y, uint32_t label, double length = 4.4, double width = 1.8,
                   double height = 1.5) {
-  return Box{Eigen::Vector3d(x - length / 2, y - width / 2, 0.0),
+  return Box{Eigen::Vector3d(x - length / 2, y - width / 2, 0.35),
              Eigen::Vector3d(x + length / 2, y + width / 2, height), label};
+}
+
+/// A Velodyne HDL-64E-like pattern: 64 beams from +2 to -24.8 degrees.
+inline LidarPattern hdl64(int azimuth_steps = 1800) {
+  LidarPattern p;
+  p.beams = 64;
+  p.min_elev_deg = -24.8;
+  p.max_elev_deg = 2.0;
+  p.azimuth_steps = azimuth_steps;
+  p.max_range = 80.0;
+  return p;
 }
 
 }  // namespace cndt::test

@@ -1,0 +1,276 @@
+#include "ClusterUpdate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "TreeInternals.h"
+#include "cndt_octomap/Membership.h"
+
+namespace cndt {
+namespace {
+
+inline double logit(double p) { return std::log(p / (1.0 - p)); }
+
+}  // namespace
+
+ClusterUpdate::ClusterUpdate(NdtUpdate& update, const LocalNdtGrid& grid)
+    : update_(update), tree_(update.tree_), grid_(grid), settings_(update.tree_.clustering_) {}
+
+ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) const {
+  auto* const* node = tree_.internals_->cells.find(detail::packKey(key));
+  return node ? *node : nullptr;
+}
+
+size_t ClusterUpdate::touchedIndex(uint32_t root) {
+  auto [it, inserted] = touched_of_root_.emplace(root, touched_.size());
+  if (inserted) touched_.push_back(Touched{root});
+  return it->second;
+}
+
+bool ClusterUpdate::matchesCluster(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const {
+  if (local.labels.empty()) return false;
+  const uint32_t label = local.labels.front().first;  // this scan's majority
+  if (labelClass(label) != c.label) return false;
+  return !settings_.instance_aware || labelInstance(label) == c.instance;
+}
+
+double ClusterUpdate::matchingHitLogOdds(const LocalNdtCell& local,
+                                         const ClusterIndex::Cluster& c) const {
+  uint32_t points = 0;
+  for (const auto& [label, n] : local.labels)
+    if (labelClass(label) == c.label && (!settings_.instance_aware || labelInstance(label) == c.instance))
+      points += n;
+  return points * logit(tree_.sensor_model_.prob_hit);
+}
+
+void ClusterUpdate::leaveCluster(NdtCell& cell, const octomap::OcTreeKey& key, uint32_t root) {
+  tree_.clusters_.removeMember(root, key);
+  cell.cluster = 0;
+  cell.membership = 0.0f;
+  changed_roots_.push_back(root);
+}
+
+void ClusterUpdate::shareEvidence() {
+  ClusterIndex& clusters = tree_.clusters_;
+  std::vector<CellUpdate>& updates = update_.updates_;
+  const double gamma = settings_.evidence_decay;
+  std::vector<MemberScratch> members;
+
+  // Observed members: rule 3, evidence counts, the S_i they share.
+  for (size_t i = 0; i < updates.size(); ++i) {
+    CellUpdate& u = updates[i];
+    if (!u.node) continue;
+    NdtCell* cell = u.node->payload();
+    if (!cell || cell->cluster == 0) continue;
+    const uint32_t root = clusters.find(cell->cluster);
+    const ClusterIndex::Cluster& c = clusters.cluster(root);
+    const bool hit = u.local_cell >= 0;
+    if (hit && settings_.eject_new_occupant) {
+      const bool ghost = !tree_.isNodeOccupied(u.node);
+      if (ghost || !matchesCluster(grid_.cells[u.local_cell], c)) {
+        leaveCluster(*cell, u.key, root);  // a new occupant is not the old object
+        // A ghost's Gaussian and labels describe the object that left: the
+        // new occupant starts a cell of its own.
+        if (ghost) *cell = NdtCell{};
+        continue;
+      }
+    }
+    MemberScratch m;
+    m.update = i;
+    m.touched = touchedIndex(root);
+    m.delta = cell->membership;
+    if (settings_.share_decisive_only)
+      m.S = (hit ? matchingHitLogOdds(grid_.cells[u.local_cell], c) : 0.0) + u.decisive_log_odds;
+    else
+      m.S = u.ownLogOdds();
+    if (hit) {
+      m.observed = true;
+      m.o = gamma * cell->hits + 1.0;
+      m.e = gamma * cell->passes;
+    } else if (u.decisive_rays > 0) {
+      m.observed = true;
+      m.o = gamma * cell->hits;
+      m.e = gamma * cell->passes + 1.0;
+    } else {
+      m.o = cell->hits;
+      m.e = cell->passes;
+    }
+    u.counts_given = true;
+    u.new_hits = static_cast<float>(m.o);
+    u.new_passes = static_cast<float>(m.e);
+    u.own_weight = static_cast<float>(settings_.w_own);
+    if (m.observed) {
+      touched_[m.touched].O += m.delta * m.o;
+      touched_[m.touched].E += m.delta * m.e;
+    }
+    members.push_back(m);
+  }
+
+  // Memberships against the cluster's other observed cells; below the
+  // threshold a cell leaves (and shares nothing).
+  for (MemberScratch& m : members) {
+    if (!m.observed) continue;
+    const Touched& t = touched_[m.touched];
+    const double O = std::max(0.0, t.O - m.delta * m.o);
+    const double E = std::max(0.0, t.E - m.delta * m.e);
+    m.delta = updatedMembership(settings_, m.delta, m.o, m.e, O, E);
+    NdtCell& cell = *updates[m.update].node->payload();
+    cell.membership = static_cast<float>(m.delta);
+    if (m.delta < settings_.leave_threshold) {
+      leaveCluster(cell, updates[m.update].key, t.root);
+      updates[m.update].own_weight = 1.0f;  // outside clusters: L_i alone
+      m.touched = SIZE_MAX;
+    }
+  }
+  for (const MemberScratch& m : members) {
+    if (m.touched == SIZE_MAX || m.S == 0.0) continue;
+    touched_[m.touched].sigma += m.delta * m.S;
+    touched_[m.touched].any_shared = true;
+  }
+
+  // Every member receives w_cluster delta_i sum_{j != i} delta_j S_j.
+  for (const MemberScratch& m : members) {
+    if (m.touched == SIZE_MAX) continue;
+    const Touched& t = touched_[m.touched];
+    if (!t.any_shared) continue;
+    updates[m.update].shared_log_odds =
+        static_cast<float>(settings_.w_cluster * m.delta * (t.sigma - m.delta * m.S));
+  }
+  const uint64_t scan = tree_.scan_count_;
+  const size_t observed_end = updates.size();
+  for (const Touched& t : touched_) {
+    ClusterIndex::Cluster& c = clusters.cluster(t.root);
+    c.last_scan = scan;
+    c.observed_hits = static_cast<float>(t.O);
+    c.observed_passes = static_cast<float>(t.E);
+    c.shared_log_odds = static_cast<float>(t.sigma);
+    if (!t.any_shared) continue;
+    ++update_.stats_.clusters_touched;
+    for (const octomap::OcTreeKey& key : c.members) {
+      if (update_.evidence_.find(detail::packKey(key))) continue;  // observed: done above
+      ClusteredNdtOcTreeNode* node = cellAt(key);
+      if (!node) continue;
+      CellUpdate u;
+      u.key = key;
+      u.morton = mortonCode(key);
+      u.node = node;
+      u.via_cluster_only = true;
+      u.own_weight = static_cast<float>(settings_.w_own);
+      u.shared_log_odds =
+          static_cast<float>(settings_.w_cluster * node->payload()->membership * t.sigma);
+      updates.push_back(u);
+      ++update_.stats_.cluster_cells_updated;
+    }
+  }
+  if (updates.size() != observed_end) {
+    auto by_morton = [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; };
+    std::sort(updates.begin() + static_cast<std::ptrdiff_t>(observed_end), updates.end(), by_morton);
+    std::inplace_merge(updates.begin(), updates.begin() + static_cast<std::ptrdiff_t>(observed_end),
+                       updates.end(), by_morton);
+  }
+}
+
+void ClusterUpdate::clearVacatedClusters() {
+  // Rule 2's other half: a cluster without an occupied member is gone, and
+  // its ghosts with it.
+  ClusterIndex& clusters = tree_.clusters_;
+  std::vector<uint32_t> roots;
+  for (const Touched& t : touched_) roots.push_back(t.root);
+  roots.insert(roots.end(), changed_roots_.begin(), changed_roots_.end());
+  std::sort(roots.begin(), roots.end());
+  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
+  for (uint32_t root : roots) {
+    if (!clusters.isLive(root)) continue;
+    ClusterIndex::Cluster& c = clusters.cluster(root);
+    bool occupied = false;
+    for (const octomap::OcTreeKey& key : c.members) {
+      const ClusteredNdtOcTreeNode* node = cellAt(key);
+      if (node && tree_.isNodeOccupied(node)) {
+        occupied = true;
+        break;
+      }
+    }
+    if (occupied) continue;
+    const std::vector<octomap::OcTreeKey> ghosts = c.members;
+    for (const octomap::OcTreeKey& key : ghosts) {
+      ClusteredNdtOcTreeNode* node = cellAt(key);
+      if (node && !tree_.isNodeOccupied(node)) NdtUpdate::forgetCell(tree_, key);
+    }
+    if (clusters.isLive(root) && clusters.cluster(root).members.empty()) clusters.release(root);
+  }
+}
+
+void ClusterUpdate::growClusters() {
+  ClusterIndex& clusters = tree_.clusters_;
+  std::vector<uint32_t> grown;
+  auto eligible = [&](const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) {
+    if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
+    const NdtCell* c = node->payload();
+    if (c->labels.majorityClass() != cls) return false;
+    return !settings_.instance_aware || c->labels.majorityInstance() == inst;
+  };
+  for (const CellUpdate& u : update_.updates_) {
+    if (u.local_cell < 0) continue;
+    ClusteredNdtOcTreeNode* node = cellAt(u.key);
+    if (!node || !tree_.isNodeOccupied(node)) continue;
+    NdtCell& cell = *node->payload();
+    const uint16_t cls = cell.labels.majorityClass();
+    if (!settings_.isClusterable(cls)) continue;
+    const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
+    uint32_t root;
+    if (cell.cluster == 0) {
+      root = clusters.create(cls, inst);
+      clusters.addMember(root, u.key);
+      cell.cluster = root;
+      cell.membership = 1.0f;
+    } else {
+      root = clusters.find(cell.cluster);
+      const ClusterIndex::Cluster& c = clusters.cluster(root);
+      if (c.label != cls || (settings_.instance_aware && c.instance != inst)) continue;
+    }
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
+                                      static_cast<octomap::key_type>(u.key[1] + dy),
+                                      static_cast<octomap::key_type>(u.key[2] + dz));
+          ClusteredNdtOcTreeNode* other = cellAt(nk);
+          if (!eligible(other, cls, inst)) continue;
+          NdtCell& oc = *other->payload();
+          if (oc.cluster != 0) {
+            const uint32_t r2 = clusters.find(oc.cluster);
+            if (r2 == root) continue;
+            const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
+            if (c2.label != cls || (settings_.instance_aware && c2.instance != inst)) continue;
+            root = clusters.unite(root, r2);
+            grown.push_back(root);
+          } else {
+            // An unclustered neighbour joins only on fresh evidence of its
+            // own: a hit in this scan (cells that left by membership stay out
+            // until they are hit again).
+            const CellEvidence* ev = update_.evidence_.find(detail::packKey(nk));
+            if (!ev || ev->local_cell < 0) continue;
+            clusters.addMember(root, nk);
+            oc.cluster = root;
+            oc.membership = 1.0f;
+          }
+        }
+  }
+  // Canonical ids: every cell names its root.
+  for (uint32_t& id : grown) id = clusters.find(id);
+  std::sort(grown.begin(), grown.end());
+  grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+  for (uint32_t root : grown) {
+    for (const octomap::OcTreeKey& key : clusters.cluster(root).members)
+      if (ClusteredNdtOcTreeNode* node = cellAt(key)) node->payload()->cluster = root;
+  }
+  clusters.canonicalize();
+}
+
+void ClusterUpdate::afterApply() {
+  clearVacatedClusters();
+  growClusters();
+}
+
+}  // namespace cndt
