@@ -22,6 +22,9 @@ cndt_add_test(test_ndt_model SOURCES test_ndt_model.cpp LIBS cndt_octomap cndt_o
 cndt_add_test(test_octomap_mode SOURCES test_octomap_mode.cpp LIBS cndt_octomap cndt_octomap_io)
 cndt_add_test(test_tree_io SOURCES test_tree_io.cpp LIBS cndt_octomap cndt_octomap_io)
 cndt_add_test(test_tree_copy SOURCES test_tree_copy.cpp LIBS cndt_octomap)
+cndt_add_test(test_clustered_update SOURCES test_clustered_update.cpp LIBS cndt_octomap)
+cndt_add_test(test_cluster_index SOURCES test_cluster_index.cpp LIBS cndt_octomap)
+cndt_add_test(test_membership SOURCES test_membership.cpp LIBS cndt_octomap)
 
 # ---- registration with OctoMap's factory, however the library is linked -------
 # read_map names no cndt symbol; the tree type must still be known.

@@ -23,7 +23,7 @@ struct NdtSensorModel {
   /// -255 keeps cells that were long seen free from ever turning occupied
   /// again (nothing can arrive) and keeps distant free cells from pruning.
   /// The default is chosen by measurement (README, "Choosing the free clamp").
-  double clamp_min_log_odds = -20.0;
+  double clamp_min_log_odds = -10.0;
   /// Cap on a cell's point count N: past it old moments are down-weighted,
   /// so a cell keeps adapting (the reference's 10000).
   double max_point_count = 10000.0;

@@ -69,9 +69,10 @@ void ClusterUpdate::shareEvidence() {
       const bool ghost = !tree_.isNodeOccupied(u.node);
       if (ghost || !matchesCluster(grid_.cells[u.local_cell], c)) {
         leaveCluster(*cell, u.key, root);  // a new occupant is not the old object
-        // A ghost's Gaussian and labels describe the object that left: the
-        // new occupant starts a cell of its own.
-        if (ghost) *cell = NdtCell{};
+        // The cell's Gaussian and labels describe the old object: the new
+        // occupant starts a cell of its own (else its old majority label
+        // would grow it straight back into the old cluster).
+        *cell = NdtCell{};
         continue;
       }
     }

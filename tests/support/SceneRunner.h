@@ -62,6 +62,14 @@ inline KeySet occupiedCellsOf(const ClusteredNdtOcTree& tree, uint32_t label) {
   return out;
 }
 
+/// Occupied cells of `label` that hold at least `min_points` points.
+inline KeySet observedCellsOf(const ClusteredNdtOcTree& tree, uint32_t label, float min_points) {
+  KeySet out;
+  for (const auto& t : occupiedCellsOf(tree, label))
+    if (tree.search(tupleKey(t))->getPointCount() >= min_points) out.insert(t);
+  return out;
+}
+
 /// How many of `cells` are occupied in `tree` now.
 inline size_t stillOccupied(const ClusteredNdtOcTree& tree, const KeySet& cells) {
   size_t n = 0;
