@@ -1,1 +1,39 @@
-# the cndt command (issue 4)
+# The cndt command (issue 4): one executable, git-style subcommands. Each
+# subcommand is one file in cndt/commands/ that registers itself
+# (cndt/Command.h); options shared between subcommands live in cndt/options/.
+if("io" IN_LIST CNDT_SKIP_MODULES)
+  message(STATUS "cndt command not built: it needs the io module (CNDT_SKIP_MODULES contains io)")
+  return()
+endif()
+
+find_package(CLI11 CONFIG REQUIRED)
+
+configure_file(cndt/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cndt_tool/Version.h @ONLY)
+
+add_executable(cndt
+  cndt/main.cpp
+  cndt/CommandRegistry.cpp
+  cndt/Console.cpp
+  cndt/Interrupt.cpp
+  cndt/MapStatistics.cpp
+  cndt/OutputPath.cpp
+  cndt/Progress.cpp
+  cndt/SettingsText.cpp
+  cndt/options/ClusteringOptions.cpp
+  cndt/options/FrameRange.cpp
+  cndt/options/SensorModelOptions.cpp
+  cndt/options/ThreadOptions.cpp
+  # subcommands, one file each
+  cndt/commands/MapCommand.cpp
+  cndt/commands/ExportCommand.cpp
+  cndt/commands/InfoCommand.cpp
+  cndt/commands/LabelsCommand.cpp
+)
+target_include_directories(cndt PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/cndt
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(cndt PRIVATE cndt_octomap cndt_octomap_io CLI11::CLI11)
+cndt_set_warnings(cndt)
+# The installed binary finds the libraries installed beside it.
+set_target_properties(cndt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS cndt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

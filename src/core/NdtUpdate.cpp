@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "ClusterUpdate.h"
@@ -328,31 +329,49 @@ void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
 
 void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
                     const octomap::point3d& origin, double maxrange) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto start = Clock::now();
   const NdtSensorModel& model = tree_.sensor_model_;
   LocalGridLimits limits;
   limits.min_range_m = model.min_range_m;
   limits.max_range_m = maxrange > 0.0 ? maxrange : model.max_range_m;
   // 1. scan-local NDT grid
+  auto t = Clock::now();
   const LocalNdtGrid grid = buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits);
+  stats_.seconds_local_grid = since(t);
   stats_.points_in = points.size();
   stats_.points_used = grid.points_used;
   stats_.points_skipped = grid.points_skipped;
   stats_.local_cells = grid.cells.size();
   // 2-3. one ray per local cell, evidence per traversed cell
+  t = Clock::now();
   castRays(grid, origin);
+  stats_.seconds_rays = since(t);
+  t = Clock::now();
   gatherUpdates(grid);
+  stats_.seconds_gather = since(t);
   ++tree_.scan_count_;
   if (clusteringActive(tree_)) {
     ClusterUpdate clusters(*this, grid);
     // 4. memberships and the evidence each object shares (eq. Delta l_i)
+    t = Clock::now();
     clusters.shareEvidence();
+    stats_.seconds_clusters = since(t);
     // 5. apply
+    t = Clock::now();
     applyUpdates(grid, Clamp::Ndt);
+    stats_.seconds_apply = since(t);
     // 6. ghosts of vacated objects, region growing, canonical cluster ids
+    t = Clock::now();
     clusters.afterApply();
+    stats_.seconds_clusters += since(t);
   } else {
+    t = Clock::now();
     applyUpdates(grid, Clamp::Ndt);
+    stats_.seconds_apply = since(t);
   }
+  stats_.seconds_total = since(start);
   tree_.last_stats_ = stats_;
 }
 

@@ -25,6 +25,12 @@ add_library(cndt_octomap_io
   ScanSource.cpp
   TextNumbers.cpp
   XyzSource.cpp
+  # map export (ColorOcTree for octovis, PCD and PLY of the occupied cells)
+  CellCloudExport.cpp
+  ColorOcTreeExport.cpp
+  MapColors.cpp
+  PcdCellWriter.cpp
+  PlyCellWriter.cpp
 )
 add_library(cndt_octomap::io ALIAS cndt_octomap_io)
 set_target_properties(cndt_octomap_io PROPERTIES

@@ -1,0 +1,24 @@
+# End-to-end tests of the `cndt` command: GoogleTest executables that run the
+# built binary on the real data in ../shared/data and on malformed files they
+# write into a TempDir, and check the outputs with plain OctoMap, the
+# library's own readers and Debian's octomap-tools.
+if(NOT TARGET cndt)
+  return()
+endif()
+
+# octomap-tools (scripts/install-deps.sh); the tests that need them skip
+# when they are missing.
+find_program(CNDT_CONVERT_OCTREE convert_octree)
+find_program(CNDT_COMPARE_OCTREES compare_octrees)
+find_program(CNDT_GRAPH2TREE graph2tree)
+
+foreach(suite basics map update export info bad_input progress)
+  cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io)
+  target_compile_definitions(test_cli_${suite} PRIVATE
+    CNDT_EXE="$<TARGET_FILE:cndt>"
+    CNDT_PROJECT_VERSION="${PROJECT_VERSION}"
+    CNDT_CONVERT_OCTREE="$<$<BOOL:${CNDT_CONVERT_OCTREE}>:${CNDT_CONVERT_OCTREE}>"
+    CNDT_COMPARE_OCTREES="$<$<BOOL:${CNDT_COMPARE_OCTREES}>:${CNDT_COMPARE_OCTREES}>"
+    CNDT_GRAPH2TREE="$<$<BOOL:${CNDT_GRAPH2TREE}>:${CNDT_GRAPH2TREE}>")
+  add_dependencies(test_cli_${suite} cndt)
+endforeach()

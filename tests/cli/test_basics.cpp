@@ -1,0 +1,102 @@
+// The command itself: help, version, subcommands, usage errors.
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "CliTestSupport.h"
+#include "cndt_octomap/ClusteringSettings.h"
+#include "cndt_octomap/SensorModel.h"
+
+namespace cndt::test {
+namespace {
+
+TEST(CliBasics, HelpListsEverySubcommand) {
+  const RunResult r = runCndt({"--help"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  for (const char* sub : {"map", "export", "info", "labels"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+}
+
+TEST(CliBasics, VersionIsTheProjectVersion) {
+  const RunResult r = runCndt({"--version"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find(std::string("cndt ") + CNDT_PROJECT_VERSION), std::string::npos) << r.out;
+}
+
+// Every option of every subcommand has a description; options that take a
+// value show their default (CLI11 prints "=VALUE").
+TEST(CliBasics, EverySubcommandHelpExplainsItsOptionsWithDefaults) {
+  for (const char* sub : {"map", "export", "info", "labels"}) {
+    const RunResult r = runCndt({sub, "--help"});
+    ASSERT_EQ(r.exit_code, 0) << sub << "\n" << describe(r);
+    // An option line with nothing after it would be an option without help.
+    const std::regex bare_option(R"(^\s+-[-\w,]+(\s+\S+)?\s*$)");
+    std::istringstream lines(r.out);
+    std::string line, previous;
+    while (std::getline(lines, line)) {
+      // CLI11 puts the description on the next line when the option is long.
+      if (std::regex_match(previous, bare_option)) {
+        const bool continued = line.find_first_not_of(' ') != std::string::npos &&
+                               line.find_first_not_of(' ') >= 20;
+        EXPECT_TRUE(continued) << sub << ": option without a description: " << previous;
+      }
+      previous = line;
+    }
+  }
+  const RunResult map = runCndt({"map", "--help"});
+  // The defaults shown are the library's own (the settings structs).
+  auto shownAs = [](const std::string& option, double value) {
+    std::ostringstream text;
+    text << option << " FLOAT=" << value;
+    return text.str();
+  };
+  const NdtSensorModel model;
+  const ClusteringSettings clustering;
+  for (const std::string& shown :
+       {std::string("--resolution FLOAT:POSITIVE=0.6"), std::string("--mode TEXT:{octomap,ndt-om,c-ndt-om}=c-ndt-om"),
+        shownAs("--eta", model.eta), shownAs("--clamp-min", model.clamp_min_log_odds),
+        shownAs("--min-range", model.min_range_m), shownAs("--max-range", model.max_range_m),
+        shownAs("--w-cluster", clustering.w_cluster), std::string("=all cores"), std::string("--membership-test"),
+        std::string("=beta-binomial"), std::string("--frames"), std::string("--update"), std::string("--no-labels"),
+        std::string("--pose"), std::string("--paper"), std::string("--no-clustering"),
+        std::string("--instance-aware"), std::string("--quiet")})
+    EXPECT_NE(map.out.find(shown), std::string::npos) << shown << "\n" << map.out;
+  for (const char* unit : {"(m)", "Edge of the finest cell (m)"})
+    EXPECT_NE(map.out.find(unit), std::string::npos) << unit;
+  const RunResult exp = runCndt({"export", "--help"});
+  EXPECT_NE(exp.out.find("=label"), std::string::npos) << exp.out;
+  EXPECT_NE(exp.out.find("--all"), std::string::npos) << exp.out;
+}
+
+TEST(CliBasics, NoSubcommandIsAUsageError) {
+  const RunResult r = runCndt({});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_NE(r.err.find("cndt: error:"), std::string::npos) << r.err;
+}
+
+TEST(CliBasics, UnknownOptionIsAUsageError) {
+  const RunResult r = runCndt({"map", kittiTiny(), "-o", "/tmp/x.ot", "--no-such-option"});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_NE(r.err.find("cndt: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--no-such-option"), std::string::npos) << r.err;
+}
+
+TEST(CliBasics, OutOfRangeSettingIsAUsageErrorNamingIt) {
+  TempDir dir;
+  const RunResult r = runCndt({"map", kittiTiny(), "--pose", "identity", "-o", dir.file("m.ot"), "--eta", "0.7"});
+  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_NE(r.err.find("eta"), std::string::npos) << r.err;
+  EXPECT_TRUE(filesIn(dir.path().string()).empty());
+}
+
+TEST(CliBasics, LabelsPrintsTheBuiltInTable) {
+  const RunResult r = runCndt({"labels", "--format", "tsv"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find("252\tmoving-car\tmoving\t100\t150\t245"), std::string::npos) << r.out;
+  const RunResult md = runCndt({"labels", "--format", "markdown"});
+  EXPECT_NE(md.out.find("| 10 | car | movable | 100, 150, 245 | `#6496f5` |"), std::string::npos) << md.out;
+}
+
+}  // namespace
+}  // namespace cndt::test

@@ -1,0 +1,229 @@
+// `cndt map` on every kind of real input in ../shared/data, and its options.
+
+#include <gtest/gtest.h>
+
+#include <octomap/OcTree.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "CliTestSupport.h"
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "cndt_octomap/SemanticKittiLabels.h"
+
+namespace cndt::test {
+namespace {
+
+struct MappedInput {
+  RunResult run;
+  std::unique_ptr<ClusteredNdtOcTree> map;
+};
+
+MappedInput mapInput(const TempDir& dir, std::vector<std::string> args, const std::string& name = "map.ot") {
+  MappedInput m;
+  args.insert(args.begin(), "map");
+  args.push_back("-o");
+  args.push_back(dir.file(name));
+  m.run = runCndt(args);
+  if (m.run.exit_code == 0) m.map = readClusteredNdtOcTree(dir.file(name));
+  return m;
+}
+
+size_t occupiedCellsOfClass(const ClusteredNdtOcTree& map, uint16_t class_id) {
+  size_t n = 0;
+  for (auto it = map.begin_leafs(), end = map.end_leafs(); it != end; ++it)
+    if (map.isNodeOccupied(*it) && it->getLabel() == class_id) ++n;
+  return n;
+}
+
+TEST(CliMap, KittiSequenceWithLabelsAndIdentityPoses) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kitti00(), "--pose", "identity", "--frames", "0:2"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 3u);
+  EXPECT_EQ(m.map->getUpdateMode(), UpdateMode::ClusteredNdtOm);
+  EXPECT_DOUBLE_EQ(m.map->getResolution(), 0.6);
+  EXPECT_GT(occupiedCellsOfClass(*m.map, 40), 100u) << "road cells";  // labels made it into the map
+  EXPECT_GT(m.map->clusters().count(), 0u);
+  // The summary names what the map holds.
+  EXPECT_EQ(fieldOf(m.run.out, "scans").rfind("3 inserted from 1 input", 0), 0u) << m.run.out;
+  EXPECT_NE(fieldOf(m.run.out, "clusters").find(std::to_string(m.map->clusters().count()) + " (largest " +
+                                                std::to_string(m.map->clusters().largestClusterSize())),
+            std::string::npos)
+      << m.run.out;
+  // (The live tree's memoryUsage, which a reloaded copy need not match
+  // byte for byte: index capacities depend on the map's history.)
+  EXPECT_NE(fieldOf(m.run.out, "memory").find(" bytes)"), std::string::npos) << m.run.out;
+  EXPECT_NE(fieldOf(m.run.out, "cells").find(std::to_string(m.map->size()) + " nodes"), std::string::npos);
+  EXPECT_NE(fieldOf(m.run.out, "time").find("scans/s"), std::string::npos);
+}
+
+TEST(CliMap, KittiScanWithAMovingCar) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kitti07(), "--pose", "identity"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 1u);
+  EXPECT_GT(occupiedCellsOfClass(*m.map, 252), 0u) << "moving-car cells";
+  // Every point of the scan is accounted for.
+  EXPECT_EQ(fieldOf(m.run.out, "points").rfind("120485 read", 0), 0u) << m.run.out;
+}
+
+TEST(CliMap, TinySemanticKittiSet) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kittiTiny(), "--pose", "identity", "--min-range", "0"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 1u);
+  EXPECT_EQ(fieldOf(m.run.out, "points").rfind("50 read, 50 used", 0), 0u) << m.run.out;
+}
+
+TEST(CliMap, PcdFolder) {
+  TempDir dir;
+  const auto m = mapInput(dir, {dataPath("pcd")});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 2u);
+  EXPECT_GT(m.map->getNumLeafNodes(), 1000u);
+}
+
+TEST(CliMap, CompressedXyzScan) {
+  TempDir dir;
+  const auto m = mapInput(dir, {dataPath("octomap/scan.dat.bz2"), "--mode", "ndt-om"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 1u);
+  EXPECT_EQ(m.map->getUpdateMode(), UpdateMode::NdtOm);
+  EXPECT_EQ(fieldOf(m.run.out, "points").rfind("88206 read", 0), 0u) << m.run.out;
+}
+
+TEST(CliMap, ScanGraph) {
+  TempDir dir;
+  const auto m = mapInput(dir, {dataPath("octomap/spherical_scan.graph"), "--mode", "octomap"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 1u);
+  EXPECT_EQ(m.map->getUpdateMode(), UpdateMode::OctoMap);
+  EXPECT_GT(m.map->getNumLeafNodes(), 50u);
+}
+
+TEST(CliMap, SeveralInputsAreInsertedInOrder) {
+  TempDir dir;
+  const auto both = mapInput(dir, {kittiTiny(), kitti07(), "--pose", "identity"}, "both.ot");
+  ASSERT_EQ(both.run.exit_code, 0) << describe(both.run);
+  EXPECT_EQ(both.map->scanCount(), 2u);
+  EXPECT_EQ(fieldOf(both.run.out, "scans").rfind("2 inserted from 2 inputs", 0), 0u) << both.run.out;
+  // The same as mapping the first, then continuing with the second.
+  const auto first = mapInput(dir, {kittiTiny(), "--pose", "identity"}, "first.ot");
+  ASSERT_EQ(first.run.exit_code, 0) << describe(first.run);
+  const auto second = mapInput(dir, {kitti07(), "--pose", "identity", "--update", dir.file("first.ot")}, "second.ot");
+  ASSERT_EQ(second.run.exit_code, 0) << describe(second.run);
+  EXPECT_TRUE(*both.map == *second.map);
+}
+
+TEST(CliMap, FramesWithAStep) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kitti00(), "--pose", "identity", "--frames", "1:5:2", "--mode", "octomap"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->scanCount(), 3u);  // positions 1, 3, 5
+}
+
+// --min-range and --max-range mean the same in every mode: OctoMap's own
+// update knows only a maximum range, so the command drops the near points.
+TEST(CliMap, RangeLimitsCountTheSameInEveryMode) {
+  TempDir dir;
+  std::string points_line[2];
+  const char* modes[2] = {"octomap", "ndt-om"};
+  for (int i = 0; i < 2; ++i) {
+    const auto m = mapInput(dir, {kitti07(), "--pose", "identity", "--mode", modes[i], "--min-range", "5",
+                                  "--max-range", "20"},
+                            std::string(modes[i]) + ".ot");
+    ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+    points_line[i] = fieldOf(m.run.out, "points");
+    size_t read = 0, used = 0, skipped = 0;
+    ASSERT_EQ(std::sscanf(points_line[i].c_str(), "%zu read, %zu used, %zu skipped", &read, &used, &skipped), 3)
+        << points_line[i];
+    EXPECT_EQ(read, 120485u);
+    EXPECT_EQ(read, used + skipped);
+    EXPECT_GT(skipped, 10000u) << "most of the scan lies beyond 20 m or within 5 m";
+  }
+  EXPECT_EQ(points_line[0], points_line[1]);
+}
+
+TEST(CliMap, NoLabels) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kitti07(), "--pose", "identity", "--no-labels"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  for (auto it = m.map->begin_leafs(), end = m.map->end_leafs(); it != end; ++it) ASSERT_EQ(it->getLabel(), 0u);
+  EXPECT_EQ(m.map->clusters().count(), 0u);
+}
+
+TEST(CliMap, ModesAndSettingsAreSaved) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kittiTiny(), "--pose", "identity", "--mode", "ndt-om", "--resolution", "0.4",
+                                "--eta", "0.3", "--clamp-min", "-40", "--min-range", "1", "--max-range", "50",
+                                "--no-clustering", "--membership-test", "pearson", "--w-cluster", "0.5",
+                                "--instance-aware", "--decisive-by-likelihood", "--no-scan-gaussian"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_EQ(m.map->getUpdateMode(), UpdateMode::NdtOm);
+  EXPECT_DOUBLE_EQ(m.map->getResolution(), 0.4);
+  const NdtSensorModel& s = m.map->getSensorModel();
+  EXPECT_DOUBLE_EQ(s.eta, 0.3);
+  EXPECT_DOUBLE_EQ(s.clamp_min_log_odds, -40.0);
+  EXPECT_DOUBLE_EQ(s.min_range_m, 1.0);
+  EXPECT_DOUBLE_EQ(s.max_range_m, 50.0);
+  EXPECT_FALSE(s.decisive_needs_free_evidence);
+  EXPECT_FALSE(s.judge_new_cells_by_scan_gaussian);
+  const ClusteringSettings& c = m.map->getClusteringSettings();
+  EXPECT_FALSE(c.enabled);
+  EXPECT_TRUE(c.instance_aware);
+  EXPECT_EQ(c.membership_test, MembershipTest::PearsonPValue);
+  EXPECT_DOUBLE_EQ(c.w_cluster, 0.5);
+  // clustering options in a mode without clusters: said, not refused
+  EXPECT_NE(m.run.err.find("no effect in ndt-om mode"), std::string::npos) << m.run.err;
+}
+
+TEST(CliMap, PaperPresetAndClusterClasses) {
+  TempDir dir;
+  const auto m = mapInput(dir, {kittiTiny(), "--pose", "identity", "--paper", "--cluster-classes", "car,252,person"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  EXPECT_DOUBLE_EQ(m.map->getSensorModel().clamp_min_log_odds, NdtSensorModel::paper().clamp_min_log_odds);
+  EXPECT_EQ(m.map->getSensorModel().decisive_needs_free_evidence, NdtSensorModel::paper().decisive_needs_free_evidence);
+  EXPECT_EQ(m.map->getClusteringSettings().clusterable_classes, (std::vector<uint16_t>{10, 252, 30}));
+  const auto bad = mapInput(dir, {kittiTiny(), "--pose", "identity", "--cluster-classes", "car,nonsense"}, "bad.ot");
+  EXPECT_EQ(bad.run.exit_code, 2) << describe(bad.run);
+  EXPECT_NE(bad.run.err.find("nonsense"), std::string::npos) << bad.run.err;
+}
+
+TEST(CliMap, ThreadCountDoesNotChangeTheMap) {
+  TempDir dir;
+  const auto one = mapInput(dir, {kitti07(), "--pose", "identity", "--threads", "1"}, "one.ot");
+  const auto two = mapInput(dir, {kitti07(), "--pose", "identity", "--threads", "2"}, "two.ot");
+  ASSERT_EQ(one.run.exit_code, 0) << describe(one.run);
+  ASSERT_EQ(two.run.exit_code, 0) << describe(two.run);
+  EXPECT_EQ(readFile(dir.file("one.ot")), readFile(dir.file("two.ot")));
+}
+
+TEST(CliMap, OctoMapModeEqualsOctoMapsOwnGraph2tree) {
+  if (std::string(CNDT_GRAPH2TREE).empty()) GTEST_SKIP() << "graph2tree (octomap-tools) not installed";
+  TempDir dir;
+  // OctoMap's tool takes every point and no range limit.
+  const auto m = mapInput(dir, {dataPath("octomap/spherical_scan.graph"), "--mode", "octomap", "--min-range", "0",
+                                "--max-range", "1000", "--resolution", "0.2"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  const RunResult g = runProgram(CNDT_GRAPH2TREE, {"-i", dataPath("octomap/spherical_scan.graph"), "-o",
+                                                   dir.file("reference.bt"), "-res", "0.2"});
+  ASSERT_EQ(g.exit_code, 0) << describe(g);
+  const RunResult e = runCndt({"export", dir.file("map.ot"), "-o", dir.file("map.bt")});
+  ASSERT_EQ(e.exit_code, 0) << describe(e);
+  // OcTree::writeBinary (graph2tree) prunes after thresholding; the
+  // exported .bt is the tree as it is. Read as OcTrees they must agree.
+  octomap::OcTree reference(dir.file("reference.bt"));
+  octomap::OcTree exported(dir.file("map.bt"));
+  reference.expand();
+  exported.expand();
+  ASSERT_EQ(reference.getNumLeafNodes(), exported.getNumLeafNodes());
+  for (auto it = reference.begin_leafs(), end = reference.end_leafs(); it != end; ++it) {
+    const octomap::OcTreeNode* n = exported.search(it.getKey());
+    ASSERT_NE(n, nullptr);
+    EXPECT_EQ(reference.isNodeOccupied(*it), exported.isNodeOccupied(n));
+  }
+}
+
+}  // namespace
+}  // namespace cndt::test

@@ -1,0 +1,50 @@
+#include "OutputPath.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "cndt_octomap/Errors.h"
+
+namespace cndt::cli {
+
+namespace fs = std::filesystem;
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+void checkOutputWritable(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw FileError(path, "is a folder, not a file name");
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  const auto status = fs::status(folder, ec);
+  if (!fs::exists(status))
+    throw FileError(path, "cannot write the output: folder " + folder.string() + " does not exist");
+  if (!fs::is_directory(status))
+    throw FileError(path, "cannot write the output: " + folder.string() + " is not a folder");
+  // access() would say yes to root on a read-only mount or in /sys; creating
+  // a file is the only test that cannot be wrong.
+  const std::string probe = (folder / (".cndt-write-test." + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0)
+    throw FileError(path, "cannot write the output: folder " + folder.string() + " is not writable (" +
+                              std::strerror(errno) + ")");
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+}  // namespace cndt::cli

@@ -1,0 +1,22 @@
+#pragma once
+// Checks on output paths made before any work starts, so that a long run
+// does not end in an output it cannot write. The write itself is always
+// crash-safe (temporary file + rename), so these checks only save time.
+
+#include <string>
+#include <vector>
+
+namespace cndt::cli {
+
+/// Lower-case extension with the dot (".ot"), "" if none.
+std::string extensionOf(const std::string& path);
+
+/// Throws cndt::FileError(path, ...) if `path` is a folder, or its folder
+/// does not exist, is not a folder, or does not let this process create a
+/// file in it (probed by creating and removing one).
+void checkOutputWritable(const std::string& path);
+
+/// Whether a and b name the same existing file (after resolving links).
+bool sameFile(const std::string& a, const std::string& b);
+
+}  // namespace cndt::cli

@@ -1,0 +1,331 @@
+// cndt map INPUT... -o MAP.ot: builds (or, with --update, continues) a map
+// from point-cloud logs. The pipeline: check the output can be written, set
+// up the tree, open and check every input, insert the chosen scans in
+// order, write the map crash-safely, print the summary.
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "Command.h"
+#include "Console.h"
+#include "Interrupt.h"
+#include "MapStatistics.h"
+#include "OutputPath.h"
+#include "Progress.h"
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "cndt_octomap/Errors.h"
+#include "cndt_octomap/io/Scan.h"
+#include "options/ClusteringOptions.h"
+#include "options/FrameRange.h"
+#include "options/SensorModelOptions.h"
+#include "options/ThreadOptions.h"
+
+namespace cndt::cli {
+namespace {
+
+struct MapArguments {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string update;
+  std::string mode = toString(UpdateMode::ClusteredNdtOm);
+  double resolution_m = 0.6;
+  std::string pose = "source";
+  bool no_labels = false;
+  bool quiet = false;
+  CLI::Option* mode_option = nullptr;
+  CLI::Option* resolution_option = nullptr;
+  SensorModelOptions sensor;
+  ClusteringOptions clustering;
+  ThreadOptions threads;
+  FrameRangeOption frames;
+};
+
+struct Input {
+  std::string path;
+  std::unique_ptr<io::ScanSource> source;
+  std::vector<size_t> positions;  // the scans to insert
+  // What reading found, for the warnings at the end.
+  size_t nonfinite_points = 0;
+  size_t scans_with_nonfinite = 0;
+  std::string first_nonfinite_file;
+};
+
+struct Totals {
+  size_t scans_inserted = 0;
+  size_t scans_empty = 0;  // no finite point left: skipped
+  size_t points_read = 0;
+  size_t points_used = 0;
+  size_t points_out_of_range = 0;  // also outside the key space
+  size_t points_nonfinite = 0;
+  double update_s = 0.0;
+};
+
+// ---- step 1: the tree ---------------------------------------------------------
+
+std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
+  std::unique_ptr<ClusteredNdtOcTree> tree;
+  if (!a.update.empty()) {
+    tree = readClusteredNdtOcTree(a.update);  // FileError / MapFormatError name the file
+    if (a.resolution_option->count() > 0 && std::abs(a.resolution_m - tree->getResolution()) > 1e-9)
+      throw UsageError("--resolution " + formatNumber(a.resolution_m) + ": " + a.update + " has resolution " +
+                       formatNumber(tree->getResolution()) + " m, and a map's resolution cannot change");
+    if (a.mode_option->count() > 0) tree->setUpdateMode(updateModeFromString(a.mode));
+  } else {
+    tree = std::make_unique<ClusteredNdtOcTree>(a.resolution_m);
+    tree->setUpdateMode(updateModeFromString(a.mode));
+  }
+  const bool keep = !a.update.empty();
+  tree->setSensorModel(a.sensor.apply(keep ? tree->getSensorModel() : NdtSensorModel{}));
+  tree->setClusteringSettings(a.clustering.apply(keep ? tree->getClusteringSettings() : ClusteringSettings{}));
+  tree->setThreadCount(a.threads.threads());
+  return tree;
+}
+
+// ---- step 2: the inputs ----------------------------------------------------------
+
+std::vector<Input> openInputs(const MapArguments& a) {
+  io::SourceOptions options;
+  options.use_labels = !a.no_labels;
+  options.pose = a.pose == "identity" ? io::SourceOptions::Pose::Identity : io::SourceOptions::Pose::FromSource;
+  std::vector<Input> inputs;
+  for (const std::string& path : a.inputs) {
+    Input in;
+    in.path = path;
+    try {
+      in.source = io::openScanSource(path, options);
+    } catch (const InputError& e) {
+      // The reader cannot know the option that helps; the command can.
+      if (e.path().size() >= 9 && e.path().compare(e.path().size() - 9, 9, "poses.txt") == 0 &&
+          e.problem().find("does not exist") != std::string::npos)
+        throw InputError(e.path(), "does not exist: the sequence has no poses; pass --pose identity to map "
+                                   "every scan in its own sensor frame");
+      throw;
+    }
+    try {
+      in.positions = a.frames.select(in.source->size());
+    } catch (const std::out_of_range& e) {
+      throw InputError(path, e.what());
+    }
+    inputs.push_back(std::move(in));
+  }
+  return inputs;
+}
+
+// ---- step 3: one scan ------------------------------------------------------------
+
+// OctoMap mode takes OcTree's update as it is, which knows only a maximum
+// range; the minimum range is applied here so that --min-range means the
+// same in every mode.
+void dropPointsCloserThan(io::Scan& scan, double min_range_m, size_t& dropped) {
+  if (min_range_m <= 0.0) return;
+  const double min_r2 = min_range_m * min_range_m;
+  octomap::Pointcloud kept;
+  kept.reserve(scan.points.size());
+  std::vector<uint32_t> labels;
+  const bool labelled = !scan.labels.empty();
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    const octomap::point3d d = scan.points[i] - scan.origin;
+    if (static_cast<double>(d.x()) * d.x() + static_cast<double>(d.y()) * d.y() +
+            static_cast<double>(d.z()) * d.z() <
+        min_r2) {
+      ++dropped;
+      continue;
+    }
+    kept.push_back(scan.points[i]);
+    if (labelled) labels.push_back(scan.labels[i]);
+  }
+  scan.points = std::move(kept);
+  scan.labels = std::move(labels);
+}
+
+size_t countPointsBeyond(const io::Scan& scan, double max_range_m) {
+  const double max_r2 = max_range_m * max_range_m;
+  size_t n = 0;
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    const octomap::point3d d = scan.points[i] - scan.origin;
+    if (static_cast<double>(d.x()) * d.x() + static_cast<double>(d.y()) * d.y() +
+            static_cast<double>(d.z()) * d.z() >
+        max_r2)
+      ++n;
+  }
+  return n;
+}
+
+void insertScan(ClusteredNdtOcTree& tree, Input& in, io::Scan scan, Totals& totals) {
+  totals.points_read += scan.points.size() + scan.skipped_nonfinite;
+  totals.points_nonfinite += scan.skipped_nonfinite;
+  if (scan.skipped_nonfinite > 0) {
+    in.nonfinite_points += scan.skipped_nonfinite;
+    if (in.scans_with_nonfinite++ == 0) in.first_nonfinite_file = scan.source;
+  }
+  if (scan.points.size() == 0) {
+    ++totals.scans_empty;
+    printWarning(scan.source + ": the scan has no finite points; skipped");
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const bool labelled = !scan.labels.empty();
+  if (tree.getUpdateMode() == UpdateMode::OctoMap) {
+    const NdtSensorModel& model = tree.getSensorModel();
+    size_t closer = 0;
+    dropPointsCloserThan(scan, model.min_range_m, closer);
+    // Points beyond the maximum range are no hits; OctoMap still clears
+    // free space along their rays up to that range.
+    const size_t beyond = countPointsBeyond(scan, model.max_range_m);
+    if (labelled)
+      tree.insertPointCloud(scan.points, scan.labels, scan.origin, model.max_range_m);
+    else
+      tree.insertPointCloud(scan.points, scan.origin, model.max_range_m);
+    totals.points_out_of_range += closer + beyond;
+    totals.points_used += scan.points.size() - beyond;
+  } else {
+    if (labelled)
+      tree.insertPointCloud(scan.points, scan.labels, scan.origin);
+    else
+      tree.insertPointCloud(scan.points, scan.origin);
+    totals.points_used += tree.lastScanStats().points_used;
+    totals.points_out_of_range += tree.lastScanStats().points_skipped;
+  }
+  totals.update_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++totals.scans_inserted;
+}
+
+// ---- step 5: the summary -----------------------------------------------------------
+
+void printSummary(const MapArguments& a, const ClusteredNdtOcTree& tree, const std::vector<Input>& inputs,
+                  const Totals& t, double total_s) {
+  const MapStatistics s = computeMapStatistics(tree);
+  std::ostream& out = std::cout;
+  out << "map:      " << a.output << " (" << toString(tree.getUpdateMode()) << ", resolution "
+      << formatNumber(tree.getResolution()) << " m";
+  if (!a.update.empty()) out << ", continued from " << a.update;
+  out << ")\n";
+  out << "scans:    " << t.scans_inserted << " inserted from " << inputs.size()
+      << (inputs.size() == 1 ? " input" : " inputs");
+  if (t.scans_empty > 0) out << ", " << t.scans_empty << " without finite points skipped";
+  out << "; " << tree.scanCount() << " in the map\n";
+  out << "points:   " << t.points_read << " read, " << t.points_used << " used, "
+      << (t.points_out_of_range + t.points_nonfinite) << " skipped (" << t.points_out_of_range
+      << " out of range, " << t.points_nonfinite << " NaN/Inf)\n";
+  out << "cells:    " << s.nodes << " nodes, " << s.leaves << " leaves, " << s.occupied_leaves << " occupied, "
+      << s.payload_cells << " with payload\n";
+  out << "clusters: " << s.clusters << " (largest " << s.largest_cluster << " cells)\n";
+  out << "memory:   " << formatBytes(static_cast<double>(s.memory_bytes)) << " (" << s.memory_bytes
+      << " bytes)\n";
+  char rate[64];
+  std::snprintf(rate, sizeof(rate), "%.2f", total_s > 0.0 ? t.scans_inserted / total_s : 0.0);
+  out << "time:     " << formatDuration(total_s) << " (" << rate << " scans/s; map update "
+      << formatDuration(t.update_s) << ")\n";
+  out.flush();
+}
+
+int runMap(const MapArguments& a) {
+  if (extensionOf(a.output) != ".ot")
+    throw UsageError("-o " + a.output +
+                     ": a map is written as .ot (export it to .bt, .pcd or .ply with `cndt export`)");
+  checkOutputWritable(a.output);
+  auto tree = setUpTree(a);
+  std::vector<Input> inputs = openInputs(a);
+  if (tree->getUpdateMode() != UpdateMode::ClusteredNdtOm && a.clustering.anyGiven())
+    printWarning(std::string("clustering options have no effect in ") + toString(tree->getUpdateMode()) +
+                 " mode");
+
+  size_t total = 0;
+  for (const Input& in : inputs) total += in.positions.size();
+  if (!a.quiet)
+    for (const Input& in : inputs)
+      std::cerr << "cndt map: " << in.source->describe() << ", inserting " << in.positions.size() << "\n";
+
+  installInterruptHandler();
+  const auto start = std::chrono::steady_clock::now();
+  ScanProgress progress(total, ScanProgress::styleFor(a.quiet), "map");
+  Totals totals;
+  size_t done = 0;
+  for (Input& in : inputs) {
+    for (size_t position : in.positions) {
+      if (interruptRequested()) {
+        progress.finish();
+        printError("interrupted after " + std::to_string(done) + " of " + std::to_string(total) +
+                   " scans; nothing written");
+        return kExitInterrupted;
+      }
+      insertScan(*tree, in, in.source->read(position), totals);
+      progress.update(++done);
+    }
+  }
+  progress.finish();
+  for (const Input& in : inputs)
+    if (in.nonfinite_points > 0)
+      printWarning(in.path + ": skipped " + std::to_string(in.nonfinite_points) + " NaN/Inf points in " +
+                   std::to_string(in.scans_with_nonfinite) + " of " + std::to_string(in.positions.size()) +
+                   " scans (first in " + in.first_nonfinite_file + ")");
+
+  tree->write(a.output);  // crash-safe: the old file stays until the new one is complete
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!a.quiet) printSummary(a, *tree, inputs, totals, total_s);
+  return kExitOk;
+}
+
+CommandRunner setupMap(CLI::App& app) {
+  auto a = std::make_shared<MapArguments>();
+  app.add_option("INPUT", a->inputs,
+                 "Point-cloud logs, inserted in the order given: a SemanticKITTI/KITTI sequence folder "
+                 "(velodyne/, optional labels/, poses.txt, calib.txt), a folder of .pcd files (DynamicMap "
+                 "layout with pcd/ included), a .pcd file, an OctoMap .graph, a log2graph text log, or an "
+                 "x y z scan (.dat/.txt/.xyz, optionally .bz2)")
+      ->required()
+      ->type_name("PATH")
+      ->default_str("");
+  app.add_option("-o,--output", a->output,
+                 "The map to write (.ot, written crash-safely: an existing file is replaced only once the "
+                 "new map is complete)")
+      ->required()
+      ->type_name("MAP.ot");
+  a->mode_option = app.add_option("--mode", a->mode,
+                                  "Update model: octomap (OctoMap's own, node for node an octomap::OcTree), "
+                                  "ndt-om (NDT-OM, Saarinen et al. 2013) or c-ndt-om (clustered NDT-OM). With "
+                                  "--update: the map's saved mode unless given")
+                       ->check(CLI::IsMember({"octomap", "ndt-om", "c-ndt-om"}))
+                       ->capture_default_str();
+  a->resolution_option = app.add_option("-r,--resolution", a->resolution_m,
+                                        "Edge of the finest cell (m). With --update: the map's own, which "
+                                        "cannot change")
+                             ->check(CLI::PositiveNumber)
+                             ->capture_default_str();
+  a->frames.addTo(app);
+  app.add_option("--pose", a->pose,
+                 "Where scan poses come from: source (KITTI poses.txt with calib.txt, PCD VIEWPOINT, "
+                 ".graph/log2graph node poses) or identity (every scan in its own sensor frame, sensor at "
+                 "the origin; for a KITTI sequence without poses.txt)")
+      ->check(CLI::IsMember({"source", "identity"}))
+      ->capture_default_str();
+  app.add_flag("--no-labels", a->no_labels,
+               "Ignore label files and label fields: every scan is inserted unlabelled (no clusters form)");
+  app.add_option("--update", a->update,
+                 "Continue this saved map (lifelong mapping): its mode and settings are kept unless given on "
+                 "the command line. The file is not modified unless -o names it")
+      ->type_name("EXISTING.ot");
+  a->threads.addTo(app);
+  app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
+  a->sensor.addTo(app);
+  a->clustering.addTo(app);
+  app.footer(
+      "Progress goes to stderr (a bar on a terminal, a line every 10 % otherwise), the summary to stdout.\n"
+      "Examples:\n"
+      "  cndt map sequences/00 --frames 0:100 -o seq00.ot\n"
+      "  cndt map sequences/07 --pose identity --mode ndt-om --eta 0.3 -o scan.ot\n"
+      "  cndt map traversal2/ --update traversal1.ot -o lifelong.ot");
+  return [a] { return runMap(*a); };
+}
+
+[[maybe_unused]] const bool registered = registerCommand(
+    {"map", "Build a map from point-cloud logs (KITTI/SemanticKITTI, PCD, .graph, log2graph, x y z)", 10,
+     &setupMap});
+
+}  // namespace
+}  // namespace cndt::cli
