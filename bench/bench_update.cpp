@@ -191,6 +191,24 @@ int main(int argc, char** argv) {
         ->Iterations(iterations)
         ->UseRealTime();
   }
+  // Memory first, while the heap is fresh: each structure is built in a
+  // child process, whose peak RSS growth is then its own.
+  struct MemoryRow {
+    Config config;
+    std::pair<size_t, size_t> measured, base;
+  };
+  std::vector<MemoryRow> memory_rows;
+  for (double res : resolutions) {
+    const auto base = measureMemory({&kitti, Structure::OcTree, res, 1});
+    const auto base_l = measureMemory({&labelled, Structure::OcTree, res, 1});
+    for (const Config& c : std::vector<Config>{{&kitti, Structure::OcTree, res, 1},
+                                               {&kitti, Structure::OctoMapMode, res, 1},
+                                               {&kitti, Structure::NdtOm, res, 1},
+                                               {&labelled, Structure::OcTree, res, 1},
+                                               {&labelled, Structure::NdtOm, res, 1},
+                                               {&labelled, Structure::ClusteredNdtOm, res, 1}})
+      memory_rows.push_back({c, measureMemory(c), c.set == &kitti ? base : base_l});
+  }
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
@@ -215,22 +233,13 @@ int main(int argc, char** argv) {
   std::printf("\n## Map memory after all scans (fresh process per structure)\n\n");
   std::printf("| scans | res | structure | memoryUsage() MB | / OcTree | peak RSS growth MB | / OcTree |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
-  for (double res : resolutions) {
-    const auto base = measureMemory({&kitti, Structure::OcTree, res, 1});
-    const auto base_l = measureMemory({&labelled, Structure::OcTree, res, 1});
-    for (const Config& c : std::vector<Config>{{&kitti, Structure::OcTree, res, 1},
-                                               {&kitti, Structure::OctoMapMode, res, 1},
-                                               {&kitti, Structure::NdtOm, res, 1},
-                                               {&labelled, Structure::OcTree, res, 1},
-                                               {&labelled, Structure::NdtOm, res, 1},
-                                               {&labelled, Structure::ClusteredNdtOm, res, 1}}) {
-      const auto m = measureMemory(c);
-      const auto& b = c.set == &kitti ? base : base_l;
-      std::printf("| %s | %.1f | %s | %.2f | %.2f | %.1f | %.2f |\n",
-                  c.set == &kitti ? "kitti 0-5" : "labelled 0-2", res, nameOf(c.structure),
-                  m.first / 1e6, b.first ? double(m.first) / b.first : 0.0, m.second / 1e6,
-                  b.second ? double(m.second) / b.second : 0.0);
-    }
+  for (const MemoryRow& row : memory_rows) {
+    const auto& m = row.measured;
+    const auto& b = row.base;
+    std::printf("| %s | %.1f | %s | %.2f | %.2f | %.1f | %.2f |\n",
+                row.config.set == &kitti ? "kitti 0-5" : "labelled 0-2", row.config.res,
+                nameOf(row.config.structure), m.first / 1e6, b.first ? double(m.first) / b.first : 0.0,
+                m.second / 1e6, b.second ? double(m.second) / b.second : 0.0);
   }
   benchmark::Shutdown();
   return 0;

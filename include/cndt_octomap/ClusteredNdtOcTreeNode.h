@@ -1,18 +1,19 @@
 #pragma once
 // A C-NDT-OM map cell: OctoMap's log-odds occupancy plus, for cells that
 // hold evidence, an NdtCell payload (Gaussian, labels, cluster, membership,
-// recent hit/pass counts). The payload lives behind one pointer so that free
-// cells and inner nodes -- most of a map -- cost 8 bytes more than an
-// octomap::OcTreeNode and nothing else.
+// recent hit/pass counts). The payload lives behind a 32-bit handle stored in
+// OcTreeNode's tail padding, so a node is 16 bytes like octomap::OcTreeNode:
+// free cells and inner nodes -- most of a map -- cost exactly what they cost
+// in OcTree.
 
 #include <octomap/OcTreeNode.h>
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <iosfwd>
-#include <memory>
 
 #include "cndt_octomap/NdtCell.h"
+#include "cndt_octomap/detail/NdtCellPool.h"
 
 namespace cndt {
 
@@ -28,7 +29,7 @@ class ClusteredNdtOcTreeNode : public octomap::OcTreeNode {
   /// slice them into plain OcTreeDataNode<float>).
   ClusteredNdtOcTreeNode(const ClusteredNdtOcTreeNode& rhs);
   ClusteredNdtOcTreeNode& operator=(const ClusteredNdtOcTreeNode&) = delete;
-  ~ClusteredNdtOcTreeNode() = default;
+  ~ClusteredNdtOcTreeNode() { detail::NdtCellPool::release(cell_); }
 
   /// Equal log-odds and equal payload (both absent, or equal contents).
   bool operator==(const ClusteredNdtOcTreeNode& rhs) const;
@@ -44,11 +45,14 @@ class ClusteredNdtOcTreeNode : public octomap::OcTreeNode {
   std::ostream& writeData(std::ostream& s) const;
 
   // ---- payload ----------------------------------------------------------
-  bool hasPayload() const { return cell_ != nullptr; }
-  const NdtCell* payload() const { return cell_.get(); }
-  NdtCell* payload() { return cell_.get(); }
+  bool hasPayload() const { return cell_ != 0; }
+  const NdtCell* payload() const { return cell_ ? &detail::NdtCellPool::at(cell_) : nullptr; }
+  NdtCell* payload() { return cell_ ? &detail::NdtCellPool::at(cell_) : nullptr; }
   NdtCell& ensurePayload();
-  void clearPayload() { cell_.reset(); }
+  void clearPayload() {
+    detail::NdtCellPool::release(cell_);
+    cell_ = 0;
+  }
 
   // ---- accessors (all safe on payload-free cells) ------------------------
   /// Majority semantic class (low 16 bits of the SemanticKITTI label); 0 if none.
@@ -60,24 +64,27 @@ class ClusteredNdtOcTreeNode : public octomap::OcTreeNode {
   /// N: points merged into the Gaussian (capped).
   float getPointCount() const;
   /// Whether the Gaussian has enough points to be used by the ray model.
-  bool hasGaussian() const { return cell_ && cell_->gaussian_valid; }
+  bool hasGaussian() const { return cell_ && payload()->gaussian_valid; }
   Eigen::Vector3d getMean() const;
   /// Sample covariance of the cell's points (unregularised).
   Eigen::Matrix3d getCovariance() const;
   /// Cluster id (0: in no cluster). Ids are canonical after every scan.
-  uint32_t getClusterId() const { return cell_ ? cell_->cluster : 0u; }
+  uint32_t getClusterId() const { return cell_ ? payload()->cluster : 0u; }
   /// Membership delta in [0, 1] (0 outside clusters).
-  float getMembership() const { return cell_ ? cell_->membership : 0.0f; }
+  float getMembership() const { return cell_ ? payload()->membership : 0.0f; }
   /// o: recent scans that hit the cell (decayed count).
-  float getHitCount() const { return cell_ ? cell_->hits : 0.0f; }
+  float getHitCount() const { return cell_ ? payload()->hits : 0.0f; }
   /// e: recent scans whose rays passed through its Gaussian without a hit.
-  float getPassCount() const { return cell_ ? cell_->passes : 0.0f; }
+  float getPassCount() const { return cell_ ? payload()->passes : 0.0f; }
 
-  /// Heap bytes of the payload (0 when there is none).
+  /// Bytes of one payload.
   static constexpr size_t payloadBytes() { return sizeof(NdtCell); }
 
  private:
-  std::unique_ptr<NdtCell> cell_;
+  uint32_t cell_ = 0;  // NdtCellPool handle; 0: no payload
 };
+
+static_assert(sizeof(ClusteredNdtOcTreeNode) == sizeof(octomap::OcTreeNode),
+              "the payload handle must fit OcTreeNode's tail padding");
 
 }  // namespace cndt

@@ -9,6 +9,7 @@ set(CNDT_CORE_SOURCES
   ClusteredNdtOcTreeNode.cpp
   LabelHistogram.cpp
   LocalNdtGrid.cpp
+  NdtCellPool.cpp
   Membership.cpp
   NdtMoments.cpp
   NdtUpdate.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "TreeInternals.h"
 #include "cndt_octomap/Membership.h"
@@ -138,7 +139,7 @@ void ClusterUpdate::shareEvidence() {
         static_cast<float>(settings_.w_cluster * m.delta * (t.sigma - m.delta * m.S));
   }
   const uint64_t scan = tree_.scan_count_;
-  const size_t observed_end = updates.size();
+  std::vector<CellUpdate> via_cluster;
   for (const Touched& t : touched_) {
     ClusterIndex::Cluster& c = clusters.cluster(t.root);
     c.last_scan = scan;
@@ -148,7 +149,7 @@ void ClusterUpdate::shareEvidence() {
     if (!t.any_shared) continue;
     ++update_.stats_.clusters_touched;
     for (const octomap::OcTreeKey& key : c.members) {
-      if (update_.evidence_.find(detail::packKey(key))) continue;  // observed: done above
+      if (update_.findUpdate(key)) continue;  // observed: done above
       ClusteredNdtOcTreeNode* node = cellAt(key);
       if (!node) continue;
       CellUpdate u;
@@ -159,15 +160,19 @@ void ClusterUpdate::shareEvidence() {
       u.own_weight = static_cast<float>(settings_.w_own);
       u.shared_log_odds =
           static_cast<float>(settings_.w_cluster * node->payload()->membership * t.sigma);
-      updates.push_back(u);
+      via_cluster.push_back(u);
       ++update_.stats_.cluster_cells_updated;
     }
   }
-  if (updates.size() != observed_end) {
+  if (!via_cluster.empty()) {
     auto by_morton = [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; };
-    std::sort(updates.begin() + static_cast<std::ptrdiff_t>(observed_end), updates.end(), by_morton);
-    std::inplace_merge(updates.begin(), updates.begin() + static_cast<std::ptrdiff_t>(observed_end),
-                       updates.end(), by_morton);
+    std::sort(via_cluster.begin(), via_cluster.end(), by_morton);
+    std::vector<CellUpdate>& merged = tree_.internals_->updates_merged;
+    merged.clear();
+    merged.reserve(updates.size() + via_cluster.size());
+    std::merge(updates.begin(), updates.end(), via_cluster.begin(), via_cluster.end(),
+               std::back_inserter(merged), by_morton);
+    updates.swap(merged);
   }
 }
 
@@ -250,8 +255,8 @@ void ClusterUpdate::growClusters() {
             // An unclustered neighbour joins only on fresh evidence of its
             // own: a hit in this scan (cells that left by membership stay out
             // until they are hit again).
-            const CellEvidence* ev = update_.evidence_.find(detail::packKey(nk));
-            if (!ev || ev->local_cell < 0) continue;
+            const CellUpdate* hit = update_.findUpdate(nk);
+            if (!hit || hit->local_cell < 0) continue;
             clusters.addMember(root, nk);
             oc.cluster = root;
             oc.membership = 1.0f;

@@ -11,7 +11,7 @@ namespace cndt {
 ClusteredNdtOcTreeNode::ClusteredNdtOcTreeNode(const ClusteredNdtOcTreeNode& rhs)
     : octomap::OcTreeNode() {
   value = rhs.value;
-  if (rhs.cell_) cell_ = std::make_unique<NdtCell>(*rhs.cell_);
+  if (rhs.cell_) ensurePayload() = *rhs.payload();
   if (rhs.children != nullptr) {
     allocChildren();
     for (unsigned i = 0; i < 8; ++i) {
@@ -25,42 +25,42 @@ ClusteredNdtOcTreeNode::ClusteredNdtOcTreeNode(const ClusteredNdtOcTreeNode& rhs
 bool ClusteredNdtOcTreeNode::operator==(const ClusteredNdtOcTreeNode& rhs) const {
   if (value != rhs.value) return false;
   if (!cell_ || !rhs.cell_) return !cell_ && !rhs.cell_;
-  return *cell_ == *rhs.cell_;
+  return *payload() == *rhs.payload();
 }
 
 void ClusteredNdtOcTreeNode::copyData(const ClusteredNdtOcTreeNode& from) {
   value = from.value;
   if (from.cell_)
-    cell_ = std::make_unique<NdtCell>(*from.cell_);
+    ensurePayload() = *from.payload();
   else
-    cell_.reset();
+    clearPayload();
 }
 
 NdtCell& ClusteredNdtOcTreeNode::ensurePayload() {
-  if (!cell_) cell_ = std::make_unique<NdtCell>();
-  return *cell_;
+  if (!cell_) cell_ = detail::NdtCellPool::allocate();
+  return *payload();
 }
 
 uint16_t ClusteredNdtOcTreeNode::getLabel() const {
-  return cell_ ? cell_->labels.majorityClass() : uint16_t{0};
+  return cell_ ? payload()->labels.majorityClass() : uint16_t{0};
 }
 
 uint16_t ClusteredNdtOcTreeNode::getInstance() const {
-  return cell_ ? cell_->labels.majorityInstance() : uint16_t{0};
+  return cell_ ? payload()->labels.majorityInstance() : uint16_t{0};
 }
 
 float ClusteredNdtOcTreeNode::getLabelCount(uint16_t class_id) const {
-  return cell_ ? cell_->labels.classWeight(class_id) : 0.0f;
+  return cell_ ? payload()->labels.classWeight(class_id) : 0.0f;
 }
 
-float ClusteredNdtOcTreeNode::getPointCount() const { return cell_ ? cell_->moments.count : 0.0f; }
+float ClusteredNdtOcTreeNode::getPointCount() const { return cell_ ? payload()->moments.count : 0.0f; }
 
 Eigen::Vector3d ClusteredNdtOcTreeNode::getMean() const {
-  return cell_ ? cell_->moments.meanVector() : Eigen::Vector3d::Zero();
+  return cell_ ? payload()->moments.meanVector() : Eigen::Vector3d::Zero();
 }
 
 Eigen::Matrix3d ClusteredNdtOcTreeNode::getCovariance() const {
-  return cell_ ? cell_->moments.covariance() : Eigen::Matrix3d::Zero();
+  return cell_ ? payload()->moments.covariance() : Eigen::Matrix3d::Zero();
 }
 
 std::ostream& ClusteredNdtOcTreeNode::writeData(std::ostream& s) const {

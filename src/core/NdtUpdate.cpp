@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ClusterUpdate.h"
+#include "RadixSort.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/NdtMoments.h"
 #include "cndt_octomap/RayTraversal.h"
@@ -50,24 +51,21 @@ PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean
   return r;
 }
 
-void addEvidence(CellEvidence& into, const CellEvidence& from) {
-  into.pass_fx += from.pass_fx;
-  into.decisive_fx += from.decisive_fx;
-  into.miss_points += from.miss_points;
-  into.decisive_rays += from.decisive_rays;
-}
-
 }  // namespace
+
+NdtUpdate::NdtUpdate(ClusteredNdtOcTree& tree) : tree_(tree), updates_(tree.internals_->updates) {}
 
 // ---- step 2-3: rays --------------------------------------------------------------
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
+  auto& internals = *tree_.internals_;
+  internals.evidence.clear();
   octomap::OcTreeKey origin_key;
   if (!tree_.coordToKeyChecked(origin_pt, origin_key)) return;  // origin outside the key space
   const NdtSensorModel& model = tree_.sensor_model_;
   const double res = tree_.getResolution();
   const Eigen::Vector3d origin(origin_pt.x(), origin_pt.y(), origin_pt.z());
-  const auto& index = tree_.internals_->cells;
+  const auto& index = internals.cells;
 
   // The scan's own Gaussians, for cells the map has no Gaussian of yet.
   struct ScanGaussian {
@@ -89,11 +87,10 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
     }
   }
 
-  struct Local {
-    detail::FlatKeyMap<CellEvidence> evidence{4096};
-    size_t traversed = 0;
-  };
-  auto castRange = [&](size_t begin, size_t end, Local& local) {
+  // Each voxel is classified once per thread, on its first visit: no
+  // Gaussian (misses are counted as points), or a payload cell / scan
+  // Gaussian with its own pass record. Later visits cost one lookup.
+  auto castRange = [&](size_t begin, size_t end, RayScratch& local) {
     for (size_t i = begin; i < end; ++i) {
       const LocalNdtCell& c = grid.cells[i];
       const Eigen::Vector3d dir_full = c.mean - origin;
@@ -104,60 +101,85 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
       local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, res,
                                          [&](const octomap::OcTreeKey& key) {
         const uint64_t packed = detail::packKey(key);
-        auto* const* node = index.find(packed);
-        const NdtCell* cell = node ? (*node)->payload() : nullptr;
-        const uint32_t* scan_g = nullptr;
-        if (!(cell && cell->gaussian_valid) && !scan_gaussians.empty())
-          scan_g = scan_gaussian_of.find(packed);
-        if ((cell && cell->gaussian_valid) || scan_g) {
-          const PassResult pass =
-              scan_g ? passEvidence(model, scan_gaussians[*scan_g - 1].mean,
-                                    scan_gaussians[*scan_g - 1].inverse, origin, dir, length, n)
-                     : passEvidence(model, cell->moments.meanVector(),
-                                    unpackSymmetric(cell->inverse_covariance), origin, dir,
-                                    length, n);
-          if (!pass.counted) return;
-          CellEvidence& ev = local.evidence[packed];
-          if (pass.decisive) {
-            ev.decisive_fx += toFixed(pass.log_odds);
-            ++ev.decisive_rays;
-          } else {
-            ev.pass_fx += toFixed(pass.log_odds);
+        auto [entry, first_visit] = local.map.tryEmplace(packed);
+        if (first_visit) {
+          entry->pass = -1;
+          auto* const* node = index.find(packed);
+          const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
+          if (node || scan_g) {
+            entry->pass = static_cast<int32_t>(local.passes.size());
+            local.passes.push_back({node ? *node : nullptr, scan_g ? static_cast<int32_t>(*scan_g) : 0});
           }
+        }
+        if (entry->pass < 0) {
+          entry->miss_points += c.count;
+          return;
+        }
+        PassRecord& rec = local.passes[static_cast<size_t>(entry->pass)];
+        const NdtCell* cell = rec.node ? rec.node->payload() : nullptr;
+        PassResult pass;
+        if (cell && cell->gaussian_valid)
+          pass = passEvidence(model, cell->moments.meanVector(),
+                              unpackSymmetric(cell->inverse_covariance), origin, dir, length, n);
+        else if (rec.scan_gaussian > 0)
+          pass = passEvidence(model, scan_gaussians[rec.scan_gaussian - 1].mean,
+                              scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
+        else {
+          entry->miss_points += c.count;  // a payload cell without a valid Gaussian
+          return;
+        }
+        if (!pass.counted) return;
+        if (pass.decisive) {
+          rec.decisive_fx += toFixed(pass.log_odds);
+          ++rec.decisive_rays;
         } else {
-          local.evidence[packed].miss_points += c.count;
+          rec.pass_fx += toFixed(pass.log_odds);
         }
       });
     }
   };
-
+  auto reset = [](RayScratch& s) {
+    s.map.newScan();
+    s.passes.clear();
+    s.traversed = 0;
+  };
+  // Every thread's table goes into one list; sorting it by Morton code puts
+  // the entries of one cell side by side, and integer sums merge them.
+  auto collect = [&](const RayScratch& s) {
+    stats_.traversed_cells += s.traversed;
+    s.map.forEach([&](uint64_t packed, const TraversalEntry& e) {
+      RayEvidence r;
+      r.packed_key = packed;
+      r.morton = mortonCode(detail::unpackKey(packed));
+      r.miss_points = e.miss_points;
+      if (e.pass >= 0) {
+        const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
+        r.node = p.node;
+        r.pass_fx = p.pass_fx;
+        r.decisive_fx = p.decisive_fx;
+        r.decisive_rays = p.decisive_rays;
+      }
+      internals.evidence.push_back(r);
+    });
+  };
   if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
-    Local local;
+    RayScratch& local = internals.serial_rays;
+    reset(local);
     castRange(0, grid.cells.size(), local);
-    evidence_ = std::move(local.evidence);
-    stats_.traversed_cells = local.traversed;
-    return;
+    collect(local);
+  } else {
+    for (RayScratch& s : internals.thread_rays) reset(s);
+    tbb::task_arena arena(static_cast<int>(tree_.threads_));
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), 64),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          castRange(r.begin(), r.end(), internals.thread_rays.local());
+                        });
+    });
+    for (const RayScratch& s : internals.thread_rays) collect(s);
   }
-  tbb::enumerable_thread_specific<Local> locals;
-  tbb::task_arena arena(static_cast<int>(tree_.threads_));
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), 64),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        castRange(r.begin(), r.end(), locals.local());
-                      });
-  });
-  // Merge into the largest map; integer sums make the order irrelevant.
-  Local* largest = nullptr;
-  for (Local& l : locals)
-    if (!largest || l.evidence.size() > largest->evidence.size()) largest = &l;
-  if (!largest) return;
-  evidence_ = std::move(largest->evidence);
-  stats_.traversed_cells = largest->traversed;
-  for (Local& l : locals) {
-    if (&l == largest) continue;
-    stats_.traversed_cells += l.traversed;
-    l.evidence.forEach([&](uint64_t k, const CellEvidence& ev) { addEvidence(evidence_[k], ev); });
-  }
+  detail::radixSort48(internals.evidence, internals.evidence_scratch,
+                      [](const RayEvidence& r) { return r.morton; });
 }
 
 // ---- gather: one update per touched cell, Morton order ------------------------------
@@ -166,29 +188,53 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
   const double logit_hit = logit(model.prob_hit);
   const double logit_miss = logit(model.prob_miss);
-  for (size_t i = 0; i < grid.cells.size(); ++i)
-    evidence_[detail::packKey(grid.cells[i].key)].local_cell = static_cast<int32_t>(i);
-
   const auto& index = tree_.internals_->cells;
+  const std::vector<RayEvidence>& evidence = tree_.internals_->evidence;
   updates_.clear();
-  updates_.reserve(evidence_.size());
-  evidence_.forEach([&](uint64_t packed, const CellEvidence& ev) {
+  updates_.reserve(evidence.size() + grid.cells.size());
+  // Merge the sorted ray evidence (several entries per cell when several
+  // threads saw it) with the sorted local cells (the hits).
+  size_t e = 0, c = 0;
+  uint64_t m_c = grid.cells.empty() ? ~0ull : mortonCode(grid.cells[0].key);
+  while (e < evidence.size() || c < grid.cells.size()) {
+    const uint64_t m_e = e < evidence.size() ? evidence[e].morton : ~0ull;
     CellUpdate u;
-    u.key = detail::unpackKey(packed);
-    u.morton = mortonCode(u.key);
-    u.other_log_odds =
-        static_cast<float>(fromFixed(ev.pass_fx) + static_cast<double>(ev.miss_points) * logit_miss);
-    u.decisive_log_odds = static_cast<float>(fromFixed(ev.decisive_fx));
-    u.decisive_rays = ev.decisive_rays;
-    u.local_cell = ev.local_cell;
-    if (ev.local_cell >= 0)
-      u.hit_log_odds = static_cast<float>(grid.cells[ev.local_cell].count * logit_hit);
-    auto* const* node = index.find(packed);
-    u.node = node ? *node : nullptr;
+    u.morton = std::min(m_e, m_c);
+    int64_t pass_fx = 0, decisive_fx = 0;
+    uint64_t miss_points = 0;
+    bool have_node = false;
+    for (; e < evidence.size() && evidence[e].morton == u.morton; ++e) {
+      const RayEvidence& r = evidence[e];
+      u.key = detail::unpackKey(r.packed_key);
+      pass_fx += r.pass_fx;
+      decisive_fx += r.decisive_fx;
+      miss_points += r.miss_points;
+      u.decisive_rays += r.decisive_rays;
+      if (r.node) u.node = r.node;
+      have_node = true;  // the ray step looked the cell up
+    }
+    if (c < grid.cells.size() && m_c == u.morton) {
+      u.key = grid.cells[c].key;
+      u.local_cell = static_cast<int32_t>(c);
+      u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
+      ++c;
+      m_c = c < grid.cells.size() ? mortonCode(grid.cells[c].key) : ~0ull;
+    }
+    if (!have_node) {
+      auto* const* node = index.find(detail::packKey(u.key));
+      u.node = node ? *node : nullptr;
+    }
+    u.other_log_odds = static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
+    u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
     updates_.push_back(u);
-  });
-  std::sort(updates_.begin(), updates_.end(),
-            [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
+  }
+}
+
+const CellUpdate* NdtUpdate::findUpdate(const octomap::OcTreeKey& key) const {
+  const uint64_t m = mortonCode(key);
+  auto it = std::lower_bound(updates_.begin(), updates_.end(), m,
+                             [](const CellUpdate& u, uint64_t v) { return u.morton < v; });
+  return (it != updates_.end() && it->morton == m) ? &*it : nullptr;
 }
 
 // ---- step 5: apply in one depth-first walk ------------------------------------------

@@ -21,19 +21,43 @@
 
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "FlatKeyMap.h"
+#include "ScanKeyMap.h"
 #include "cndt_octomap/LocalNdtGrid.h"
 
 namespace cndt {
 
-/// Evidence of one map cell in one scan, accumulated over rays in fixed
-/// point (integers add associatively, so any thread count and any order of
-/// rays give the same bits).
-struct CellEvidence {
-  int64_t pass_fx = 0;        ///< free evidence of non-decisive passes through its Gaussian
-  int64_t decisive_fx = 0;    ///< free evidence of decisive passes (h > p_th)
-  uint32_t miss_points = 0;   ///< points of rays through it while it had no valid Gaussian
-  uint32_t decisive_rays = 0; ///< rays whose pass was decisive
-  int32_t local_cell = -1;    ///< the scan-local cell that ends here (a hit), or -1
+// Ray evidence is accumulated in fixed point (integers add associatively,
+// so any thread count and any order of rays give the same bits).
+
+/// A traversed voxel in a thread's table.
+struct TraversalEntry {
+  uint32_t miss_points = 0;  ///< points of rays through it while it had no valid Gaussian
+  int32_t pass = -1;         ///< its PassRecord, or -1 (no payload, no scan Gaussian)
+};
+
+/// A traversed voxel that holds a payload or a scan Gaussian.
+struct PassRecord {
+  ClusteredNdtOcTreeNode* node = nullptr;  ///< the map cell, if it has a payload
+  int32_t scan_gaussian = 0;               ///< 1-based index of the scan's Gaussian, or 0
+  int64_t pass_fx = 0;                     ///< free evidence of non-decisive passes
+  int64_t decisive_fx = 0;                 ///< free evidence of decisive passes (h (1-e) > p_th)
+  uint32_t decisive_rays = 0;
+};
+
+/// One thread's ray tables, kept from scan to scan.
+struct RayScratch {
+  detail::ScanKeyMap<TraversalEntry> map;
+  std::vector<PassRecord> passes;
+  size_t traversed = 0;
+};
+
+/// A cell's ray evidence from one thread, sortable by Morton code.
+struct RayEvidence {
+  uint64_t morton = 0;
+  uint64_t packed_key = 0;
+  int64_t pass_fx = 0, decisive_fx = 0;
+  ClusteredNdtOcTreeNode* node = nullptr;
+  uint32_t miss_points = 0, decisive_rays = 0;
 };
 
 /// One map cell to update, in Morton order.
@@ -59,7 +83,7 @@ struct CellUpdate {
 
 class NdtUpdate {
  public:
-  explicit NdtUpdate(ClusteredNdtOcTree& tree) : tree_(tree) {}
+  explicit NdtUpdate(ClusteredNdtOcTree& tree);
 
   /// An NDT-OM / C-NDT-OM scan; labels may be null.
   void run(const octomap::Pointcloud& points, const uint32_t* labels,
@@ -71,6 +95,9 @@ class NdtUpdate {
   /// moments collected on the endpoint cells.
   void runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
                           const octomap::point3d& origin, double maxrange);
+
+  /// The update of `key` in this scan, if it has one (binary search).
+  const CellUpdate* findUpdate(const octomap::OcTreeKey& key) const;
 
   /// Recomputes every cell's regularised inverse covariance (settings changed).
   static void refreshAllGaussians(ClusteredNdtOcTree& tree);
@@ -94,8 +121,7 @@ class NdtUpdate {
   void mergeHit(NdtCell& cell, const LocalNdtCell& local) const;
 
   ClusteredNdtOcTree& tree_;
-  detail::FlatKeyMap<CellEvidence> evidence_;
-  std::vector<CellUpdate> updates_;
+  std::vector<CellUpdate>& updates_;  // the tree's scratch buffer, kept between scans
   ScanUpdateStats stats_;
 };
 

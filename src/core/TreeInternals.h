@@ -3,7 +3,12 @@
 // on copy and load: the key -> node index of payload cells, used by the ray
 // model on every traversed voxel instead of a root-to-leaf search.
 
+#include <tbb/enumerable_thread_specific.h>
+
+#include <vector>
+
 #include "FlatKeyMap.h"
+#include "NdtUpdate.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 
 namespace cndt {
@@ -13,6 +18,13 @@ struct ClusteredNdtOcTree::Internals {
   /// expanded, so their addresses stay valid until the payload is cleared
   /// or the node deleted, and both paths update this index.
   detail::FlatKeyMap<ClusteredNdtOcTreeNode*> cells;
+
+  // Scratch space of the per-scan update, kept so that a stream of scans
+  // does not reallocate (not copied with the tree, never saved).
+  RayScratch serial_rays;
+  tbb::enumerable_thread_specific<RayScratch> thread_rays;
+  std::vector<RayEvidence> evidence, evidence_scratch;
+  std::vector<CellUpdate> updates, updates_merged;
 };
 
 }  // namespace cndt
