@@ -11,10 +11,12 @@
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
-#include <sys/wait.h>
+#include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -112,33 +114,41 @@ void runUpdate(benchmark::State& state, Config c) {
   state.counters["nodes"] = static_cast<double>(map.nodes());
 }
 
-// Builds the map from every scan once in a child process and returns
-// {memoryUsage(), peak RSS growth} so that each structure's peak stands alone.
+// Builds the map from every scan once in a fresh process (this executable
+// run again with --memory-child), so that its peak RSS is its own and no
+// freed memory of earlier benchmarks is reused. Returns {memoryUsage(),
+// peak RSS growth while building}.
+std::pair<size_t, size_t> runMemoryChild(int labelled, int structure, double res) {
+  char cmd[512];
+  std::snprintf(cmd, sizeof(cmd), "/proc/%d/exe --memory-child %d %d %.3f", static_cast<int>(getpid()),
+                labelled, structure, res);
+  FILE* child = popen(cmd, "r");
+  if (!child) return {0, 0};
+  unsigned long long usage = 0, peak = 0;
+  const int got = std::fscanf(child, "%llu %llu", &usage, &peak);
+  pclose(child);
+  return got == 2 ? std::pair<size_t, size_t>{usage, peak} : std::pair<size_t, size_t>{0, 0};
+}
+
 std::pair<size_t, size_t> measureMemory(const Config& c) {
-  int fds[2];
-  if (pipe(fds) != 0) return {0, 0};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    const size_t before = currentRssBytes();
-    size_t result[2] = {0, 0};
-    {
-      AnyMap map(c.structure, c.res, c.threads);
-      for (size_t i = 0; i < c.set->points.size(); ++i) map.insert(*c.set, i);
-      result[0] = map.memoryUsage();
-      result[1] = peakRssBytes() > before ? peakRssBytes() - before : 0;
-    }
-    if (write(fds[1], result, sizeof(result)) != sizeof(result)) _exit(1);
-    _exit(0);
+  return runMemoryChild(c.set == &kittiLabelledScans() ? 1 : 0, static_cast<int>(c.structure), c.res);
+}
+
+// Loads the scans, hands freed heap back to the system, then builds the map
+// and prints memoryUsage() and the largest resident growth seen after any
+// scan (the map plus the scratch space the update keeps).
+int memoryChild(int labelled, int structure, double res) {
+  const ScanSet& set = labelled ? kittiLabelledScans() : kittiScans();
+  malloc_trim(0);
+  const size_t before = currentRssBytes();
+  size_t peak = before;
+  AnyMap map(static_cast<Structure>(structure), res, 1);
+  for (size_t i = 0; i < set.points.size(); ++i) {
+    map.insert(set, i);
+    peak = std::max(peak, currentRssBytes());
   }
-  close(fds[1]);
-  size_t result[2] = {0, 0};
-  const ssize_t got = read(fds[0], result, sizeof(result));
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (got != sizeof(result)) return {0, 0};
-  return {result[0], result[1]};
+  std::printf("%zu %zu\n", map.memoryUsage(), peak - before);
+  return 0;
 }
 
 class CollectingReporter : public benchmark::ConsoleReporter {
@@ -157,6 +167,8 @@ class CollectingReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   using namespace cndt::bench;
+  if (argc == 5 && std::strcmp(argv[1], "--memory-child") == 0)
+    return memoryChild(std::atoi(argv[2]), std::atoi(argv[3]), std::atof(argv[4]));
   bool quick = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
@@ -191,8 +203,7 @@ int main(int argc, char** argv) {
         ->Iterations(iterations)
         ->UseRealTime();
   }
-  // Memory first, while the heap is fresh: each structure is built in a
-  // child process, whose peak RSS growth is then its own.
+  // Memory: each structure built in a fresh process of its own.
   struct MemoryRow {
     Config config;
     std::pair<size_t, size_t> measured, base;
@@ -231,7 +242,7 @@ int main(int argc, char** argv) {
                 base_disc > 0 ? t / base_disc : 0.0);
   }
   std::printf("\n## Map memory after all scans (fresh process per structure)\n\n");
-  std::printf("| scans | res | structure | memoryUsage() MB | / OcTree | peak RSS growth MB | / OcTree |\n");
+  std::printf("| scans | res | structure | memoryUsage() MB | / OcTree | resident growth MB | / OcTree |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const MemoryRow& row : memory_rows) {
     const auto& m = row.measured;

@@ -1,8 +1,9 @@
 #pragma once
-// An insert-only open-addressing map from packed OcTreeKey to a small value,
-// emptied in O(1) per scan by a generation stamp: the per-thread table of
-// cells the scan's rays traverse. It keeps its capacity from scan to scan,
-// so a steady stream of scans allocates (and page-faults) nothing.
+// An insert-only open-addressing map from packed OcTreeKey (48 bits) to a
+// small value, emptied in O(1) per scan by a generation stamp kept in the
+// key's top 16 bits: the per-thread table of cells the scan's rays traverse.
+// It keeps its capacity from scan to scan, so a steady stream of scans
+// allocates (and page-faults) nothing.
 
 #include <cstdint>
 #include <utility>
@@ -14,18 +15,18 @@ template <typename V>
 class ScanKeyMap {
  public:
   struct Slot {
-    uint64_t key = 0;
-    uint32_t generation = 0;  // valid iff == the map's generation
+    uint64_t tagged_key = 0;  // generation << 48 | key; valid iff the generation is current
     V value{};
   };
+  static constexpr uint64_t kKeyMask = (uint64_t{1} << 48) - 1;
 
   ScanKeyMap() { allocate(1u << 14); }
 
   /// Forgets every entry.
   void newScan() {
     size_ = 0;
-    if (++generation_ == 0) {  // wrapped after 2^32 scans: really clear once
-      for (Slot& s : slots_) s.generation = 0;
+    if (++generation_ == (1u << 16)) {  // wrapped after 65535 scans: really clear once
+      for (Slot& s : slots_) s.tagged_key = 0;
       generation_ = 1;
     }
   }
@@ -33,17 +34,17 @@ class ScanKeyMap {
   /// The value of `key` and whether it was just inserted (value-initialised).
   std::pair<V*, bool> tryEmplace(uint64_t key) {
     if ((size_ + 1) * 4 > slots_.size() * 3) grow();
+    const uint64_t tagged = (static_cast<uint64_t>(generation_) << 48) | key;
     size_t i = indexOf(key);
     for (;;) {
       Slot& s = slots_[i];
-      if (s.generation != generation_) {
-        s.key = key;
-        s.generation = generation_;
+      if ((s.tagged_key >> 48) != generation_) {
+        s.tagged_key = tagged;
         s.value = V{};
         ++size_;
         return {&s.value, true};
       }
-      if (s.key == key) return {&s.value, false};
+      if (s.tagged_key == tagged) return {&s.value, false};
       i = (i + 1) & mask_;
     }
   }
@@ -53,7 +54,7 @@ class ScanKeyMap {
   template <typename F>
   void forEach(F&& f) const {
     for (const Slot& s : slots_)
-      if (s.generation == generation_) f(s.key, s.value);
+      if ((s.tagged_key >> 48) == generation_) f(s.tagged_key & kKeyMask, s.value);
   }
 
   size_t memoryUsage() const { return slots_.capacity() * sizeof(Slot); }
@@ -71,12 +72,12 @@ class ScanKeyMap {
   void grow() {
     std::vector<Slot> old;
     old.swap(slots_);
-    const uint32_t gen = generation_;
+    const uint64_t gen = generation_;
     allocate(old.size() * 2);
     generation_ = 1;
     size_ = 0;
     for (const Slot& s : old)
-      if (s.generation == gen) *tryEmplace(s.key).first = s.value;
+      if ((s.tagged_key >> 48) == gen) *tryEmplace(s.tagged_key & kKeyMask).first = s.value;
   }
 
   std::vector<Slot> slots_;
