@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 
+#include "RadixSort.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/Membership.h"
 
@@ -169,7 +170,7 @@ void ClusterUpdate::shareEvidence() {
     std::sort(via_cluster.begin(), via_cluster.end(), by_morton);
     std::vector<CellUpdate>& merged = tree_.internals_->updates_merged;
     merged.clear();
-    merged.reserve(updates.size() + via_cluster.size());
+    detail::reserveWithHeadroom(merged, updates.size() + via_cluster.size());
     std::merge(updates.begin(), updates.end(), via_cluster.begin(), via_cluster.end(),
                std::back_inserter(merged), by_morton);
     updates.swap(merged);

@@ -55,6 +55,8 @@ PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean
 
 NdtUpdate::NdtUpdate(ClusteredNdtOcTree& tree) : tree_(tree), updates_(tree.internals_->updates) {}
 
+using BlockMap = detail::ScanBlockMap<TraversalEntry>;
+
 // ---- step 2-3: rays --------------------------------------------------------------
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
@@ -100,10 +102,15 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
       const double n = c.count;
       local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, res,
                                          [&](const octomap::OcTreeKey& key) {
-        const uint64_t packed = detail::packKey(key);
-        auto [entry, first_visit] = local.map.tryEmplace(packed);
-        if (first_visit) {
-          entry->pass = -1;
+        const uint64_t block_key = BlockMap::blockKey(key);
+        if (block_key != local.last_block_key || !local.last_block) {
+          local.last_block = &local.map.block(block_key);
+          local.last_block_key = block_key;
+        }
+        TraversalEntry* entry = &local.last_block->entries[BlockMap::childOf(key)];
+        if (entry->pass == TraversalEntry::kUnvisited) {
+          const uint64_t packed = detail::packKey(key);
+          entry->pass = TraversalEntry::kNoGaussian;
           auto* const* node = index.find(packed);
           const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
           if (node || scan_g) {
@@ -142,24 +149,35 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
     s.map.newScan();
     s.passes.clear();
     s.traversed = 0;
+    s.last_block = nullptr;
   };
   // Every thread's table goes into one list; sorting it by Morton code puts
   // the entries of one cell side by side, and integer sums merge them.
   auto collect = [&](const RayScratch& s) {
     stats_.traversed_cells += s.traversed;
-    s.map.forEach([&](uint64_t packed, const TraversalEntry& e) {
-      RayEvidence r;
-      r.packed_key = packed;
-      r.morton = mortonCode(detail::unpackKey(packed));
-      r.miss_points = e.miss_points;
-      if (e.pass >= 0) {
-        const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
-        r.node = p.node;
-        r.pass_fx = p.pass_fx;
-        r.decisive_fx = p.decisive_fx;
-        r.decisive_rays = p.decisive_rays;
+    detail::reserveWithHeadroom(internals.evidence,
+                                internals.evidence.size() + 3 * s.map.blocksUsed());
+    s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
+      const octomap::OcTreeKey base = detail::unpackKey(block_key);
+      for (unsigned child = 0; child < 8; ++child) {
+        const TraversalEntry& e = b.entries[child];
+        if (e.pass == TraversalEntry::kUnvisited) continue;
+        const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
+                                     static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
+                                     static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
+        RayEvidence r;
+        r.packed_key = detail::packKey(key);
+        r.morton = mortonCode(key);
+        r.miss_points = e.miss_points;
+        if (e.pass >= 0) {
+          const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
+          r.node = p.node;
+          r.pass_fx = p.pass_fx;
+          r.decisive_fx = p.decisive_fx;
+          r.decisive_rays = p.decisive_rays;
+        }
+        internals.evidence.push_back(r);
       }
-      internals.evidence.push_back(r);
     });
   };
   if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
@@ -191,7 +209,7 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   const auto& index = tree_.internals_->cells;
   const std::vector<RayEvidence>& evidence = tree_.internals_->evidence;
   updates_.clear();
-  updates_.reserve(evidence.size() + grid.cells.size());
+  detail::reserveWithHeadroom(updates_, evidence.size() + grid.cells.size());
   // Merge the sorted ray evidence (several entries per cell when several
   // threads saw it) with the sorted local cells (the hits).
   size_t e = 0, c = 0;

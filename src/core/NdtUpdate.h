@@ -21,7 +21,7 @@
 
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "FlatKeyMap.h"
-#include "ScanKeyMap.h"
+#include "ScanBlockMap.h"
 #include "cndt_octomap/LocalNdtGrid.h"
 
 namespace cndt {
@@ -31,8 +31,10 @@ namespace cndt {
 
 /// A traversed voxel in a thread's table.
 struct TraversalEntry {
-  uint32_t miss_points = 0;  ///< points of rays through it while it had no valid Gaussian
-  int32_t pass = -1;         ///< its PassRecord, or -1 (no payload, no scan Gaussian)
+  static constexpr int32_t kUnvisited = -2;
+  static constexpr int32_t kNoGaussian = -1;
+  uint32_t miss_points = 0;     ///< points of rays through it while it had no valid Gaussian
+  int32_t pass = kUnvisited;    ///< its PassRecord, or kNoGaussian (no payload, no scan Gaussian)
 };
 
 /// A traversed voxel that holds a payload or a scan Gaussian.
@@ -46,9 +48,12 @@ struct PassRecord {
 
 /// One thread's ray tables, kept from scan to scan.
 struct RayScratch {
-  detail::ScanKeyMap<TraversalEntry> map;
+  detail::ScanBlockMap<TraversalEntry> map;
   std::vector<PassRecord> passes;
   size_t traversed = 0;
+  // The block of the last voxel visited: most steps of a ray stay in it.
+  detail::ScanBlockMap<TraversalEntry>::Block* last_block = nullptr;
+  uint64_t last_block_key = 0;
 };
 
 /// A cell's ray evidence from one thread, sortable by Morton code.

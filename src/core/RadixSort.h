@@ -9,9 +9,17 @@
 
 namespace cndt::detail {
 
+/// Reserves at least `n`, with room to spare when it must grow, so that the
+/// per-scan buffers stop reallocating (and page-faulting) after a few scans.
+template <typename T>
+void reserveWithHeadroom(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 2);
+}
+
 template <typename T, typename KeyOf>
 void radixSort48(std::vector<T>& items, std::vector<T>& scratch, KeyOf keyOf) {
   if (items.size() < 2) return;
+  reserveWithHeadroom(scratch, items.size());
   scratch.resize(items.size());
   std::vector<uint32_t> count(1u << 16);
   for (unsigned pass = 0; pass < 3; ++pass) {
