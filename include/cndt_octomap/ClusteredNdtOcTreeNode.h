@@ -18,9 +18,11 @@
 namespace cndt {
 
 class ClusteredNdtOcTree;
+class NdtUpdate;
 
 class ClusteredNdtOcTreeNode : public octomap::OcTreeNode {
   friend class ClusteredNdtOcTree;  // frees emptied child arrays (see deleteNode)
+  friend class NdtUpdate;           // creates and prunes children during a parallel update
 
  public:
   ClusteredNdtOcTreeNode() = default;

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,13 @@ struct LocalNdtGrid {
 LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
                                const octomap::point3d& origin, double resolution,
                                const LocalGridLimits& limits);
+
+/// Runs body(i) for i in [0, n), in any order, possibly concurrently.
+using ParallelFor = std::function<void(size_t n, const std::function<void(size_t)>& body)>;
+/// The same, the work spread by `parallel`; the result does not depend on it.
+LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                               const octomap::point3d& origin, double resolution,
+                               const LocalGridLimits& limits, const ParallelFor& parallel);
 
 /// 48-bit Morton code whose 3-bit groups, from the most significant, are the
 /// child indices OctoMap uses from the root down: sorting by it gives

@@ -29,44 +29,49 @@ bool toKey(double c, double inv_res, octomap::key_type& k) {
 
 }  // namespace
 
-LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
-                               const octomap::point3d& origin, double resolution,
-                               const LocalGridLimits& limits) {
-  LocalNdtGrid grid;
+namespace {
+
+constexpr size_t kChunkPoints = 16384;
+
+// One chunk's voxels, accumulated in point order.
+struct ChunkGrid {
+  detail::FlatKeyMap<uint32_t> index{2048};
+  std::vector<Accumulator> acc;
+  size_t used = 0, skipped = 0;
+};
+
+void accumulateChunk(const octomap::Pointcloud& points, const uint32_t* labels, size_t begin,
+                     size_t end, const octomap::point3d& origin, double resolution,
+                     const LocalGridLimits& limits, ChunkGrid& out) {
   const double inv_res = 1.0 / resolution;
   const double min_r2 = limits.min_range_m * limits.min_range_m;
   const bool limit_max = limits.max_range_m > 0.0;
   const double max_r2 = limits.max_range_m * limits.max_range_m;
   const double ox = origin.x(), oy = origin.y(), oz = origin.z();
-
-  detail::FlatKeyMap<uint32_t> index(points.size() / 8 + 16);
-  std::vector<Accumulator> acc;
-  acc.reserve(points.size() / 8 + 16);
-
-  for (size_t i = 0; i < points.size(); ++i) {
+  for (size_t i = begin; i < end; ++i) {
     const octomap::point3d& p = points[i];
     const double x = p.x(), y = p.y(), z = p.z();
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-      ++grid.points_skipped;
+      ++out.skipped;
       continue;
     }
     const double r2 = (x - ox) * (x - ox) + (y - oy) * (y - oy) + (z - oz) * (z - oz);
     if (r2 < min_r2 || (limit_max && r2 > max_r2)) {
-      ++grid.points_skipped;
+      ++out.skipped;
       continue;
     }
     octomap::OcTreeKey key;
     if (!toKey(x, inv_res, key[0]) || !toKey(y, inv_res, key[1]) || !toKey(z, inv_res, key[2])) {
-      ++grid.points_skipped;
+      ++out.skipped;
       continue;
     }
-    uint32_t& slot = index[detail::packKey(key)];
+    uint32_t& slot = out.index[detail::packKey(key)];
     if (slot == 0) {
-      acc.emplace_back();
-      acc.back().key = key;
-      slot = static_cast<uint32_t>(acc.size());  // 1-based: 0 means new
+      out.acc.emplace_back();
+      out.acc.back().key = key;
+      slot = static_cast<uint32_t>(out.acc.size());  // 1-based: 0 means new
     }
-    Accumulator& a = acc[slot - 1];
+    Accumulator& a = out.acc[slot - 1];
     const double dx = x - (key[0] - kCenter + 0.5) * resolution;
     const double dy = y - (key[1] - kCenter + 0.5) * resolution;
     const double dz = z - (key[2] - kCenter + 0.5) * resolution;
@@ -89,29 +94,102 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
       else
         ++it->second;
     }
-    ++grid.points_used;
+    ++out.used;
+  }
+}
+
+void mergeInto(Accumulator& into, const Accumulator& from) {
+  into.count += from.count;
+  into.sx += from.sx;
+  into.sy += from.sy;
+  into.sz += from.sz;
+  into.sxx += from.sxx;
+  into.sxy += from.sxy;
+  into.sxz += from.sxz;
+  into.syy += from.syy;
+  into.syz += from.syz;
+  into.szz += from.szz;
+  for (const auto& [label, n] : from.labels) {
+    auto it = std::find_if(into.labels.begin(), into.labels.end(),
+                           [l = label](const auto& e) { return e.first == l; });
+    if (it == into.labels.end())
+      into.labels.emplace_back(label, n);
+    else
+      it->second += n;
+  }
+}
+
+}  // namespace
+
+LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                               const octomap::point3d& origin, double resolution,
+                               const LocalGridLimits& limits) {
+  return buildLocalNdtGrid(points, labels, origin, resolution, limits,
+                           [](size_t n, const std::function<void(size_t)>& body) {
+                             for (size_t i = 0; i < n; ++i) body(i);
+                           });
+}
+
+LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                               const octomap::point3d& origin, double resolution,
+                               const LocalGridLimits& limits, const ParallelFor& parallel) {
+  // Fixed chunks of points, accumulated independently and merged in chunk
+  // order: the sums are the same whatever runs the chunks, and on how many
+  // threads.
+  const size_t chunks = (points.size() + kChunkPoints - 1) / kChunkPoints;
+  std::vector<ChunkGrid> parts(chunks);
+  parallel(chunks, [&](size_t c) {
+    accumulateChunk(points, labels, c * kChunkPoints, std::min(points.size(), (c + 1) * kChunkPoints),
+                    origin, resolution, limits, parts[c]);
+  });
+  LocalNdtGrid grid;
+  std::vector<Accumulator> acc;
+  if (chunks == 1) {
+    acc = std::move(parts[0].acc);
+  } else {
+    size_t total = 0;
+    for (const ChunkGrid& p : parts) total += p.acc.size();
+    detail::FlatKeyMap<uint32_t> index(total + 16);
+    acc.reserve(total);
+    for (ChunkGrid& p : parts) {
+      for (Accumulator& a : p.acc) {
+        uint32_t& slot = index[detail::packKey(a.key)];
+        if (slot == 0) {
+          acc.push_back(std::move(a));
+          slot = static_cast<uint32_t>(acc.size());
+        } else {
+          mergeInto(acc[slot - 1], a);
+        }
+      }
+    }
+  }
+  for (const ChunkGrid& p : parts) {
+    grid.points_used += p.used;
+    grid.points_skipped += p.skipped;
   }
 
   grid.cells.resize(acc.size());
-  for (size_t c = 0; c < acc.size(); ++c) {
-    Accumulator& a = acc[c];
-    LocalNdtCell& cell = grid.cells[c];
-    cell.key = a.key;
-    cell.count = a.count;
-    const double n = a.count;
-    const Eigen::Vector3d s(a.sx, a.sy, a.sz);
-    const Eigen::Vector3d center((a.key[0] - kCenter + 0.5) * resolution,
-                                 (a.key[1] - kCenter + 0.5) * resolution,
-                                 (a.key[2] - kCenter + 0.5) * resolution);
-    cell.mean = center + s / n;
-    Eigen::Matrix3d sq;
-    sq << a.sxx, a.sxy, a.sxz, a.sxy, a.syy, a.syz, a.sxz, a.syz, a.szz;
-    cell.scatter = sq - s * s.transpose() / n;
-    std::sort(a.labels.begin(), a.labels.end(), [](const auto& l, const auto& r) {
-      return l.second != r.second ? l.second > r.second : l.first < r.first;
-    });
-    cell.labels = std::move(a.labels);
-  }
+  parallel((acc.size() + 1023) / 1024, [&](size_t block) {
+    for (size_t c = block * 1024; c < std::min(acc.size(), (block + 1) * 1024); ++c) {
+      Accumulator& a = acc[c];
+      LocalNdtCell& cell = grid.cells[c];
+      cell.key = a.key;
+      cell.count = a.count;
+      const double n = a.count;
+      const Eigen::Vector3d s(a.sx, a.sy, a.sz);
+      const Eigen::Vector3d center((a.key[0] - kCenter + 0.5) * resolution,
+                                   (a.key[1] - kCenter + 0.5) * resolution,
+                                   (a.key[2] - kCenter + 0.5) * resolution);
+      cell.mean = center + s / n;
+      Eigen::Matrix3d sq;
+      sq << a.sxx, a.sxy, a.sxz, a.sxy, a.syy, a.syz, a.sxz, a.syz, a.szz;
+      cell.scatter = sq - s * s.transpose() / n;
+      std::sort(a.labels.begin(), a.labels.end(), [](const auto& l, const auto& r) {
+        return l.second != r.second ? l.second > r.second : l.first < r.first;
+      });
+      cell.labels = std::move(a.labels);
+    }
+  });
   std::sort(grid.cells.begin(), grid.cells.end(),
             [](const LocalNdtCell& a, const LocalNdtCell& b) {
               return mortonCode(a.key) < mortonCode(b.key);

@@ -153,10 +153,12 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   };
   // Every thread's table goes into one list; sorting it by Morton code puts
   // the entries of one cell side by side, and integer sums merge them.
-  auto collect = [&](const RayScratch& s) {
-    stats_.traversed_cells += s.traversed;
-    detail::reserveWithHeadroom(internals.evidence,
-                                internals.evidence.size() + 3 * s.map.blocksUsed());
+  // Each thread's table becomes a list of records; sorting them all by
+  // Morton code puts the entries of one cell side by side, and integer sums
+  // merge them.
+  auto collect = [](RayScratch& s) {
+    s.evidence.clear();
+    detail::reserveWithHeadroom(s.evidence, 3 * s.map.blocksUsed());
     s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
       const octomap::OcTreeKey base = detail::unpackKey(block_key);
       for (unsigned child = 0; child < 8; ++child) {
@@ -176,28 +178,42 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
           r.decisive_fx = p.decisive_fx;
           r.decisive_rays = p.decisive_rays;
         }
-        internals.evidence.push_back(r);
+        s.evidence.push_back(r);
       }
     });
   };
+  std::vector<RayScratch*> used;
   if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
     RayScratch& local = internals.serial_rays;
     reset(local);
     castRange(0, grid.cells.size(), local);
-    collect(local);
+    used.push_back(&local);
   } else {
     for (RayScratch& s : internals.thread_rays) reset(s);
-    tbb::task_arena arena(static_cast<int>(tree_.threads_));
-    arena.execute([&] {
+    internals.arena(tree_.threads_).execute([&] {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), 64),
                         [&](const tbb::blocked_range<size_t>& r) {
                           castRange(r.begin(), r.end(), internals.thread_rays.local());
                         });
     });
-    for (const RayScratch& s : internals.thread_rays) collect(s);
+    for (RayScratch& s : internals.thread_rays)
+      if (s.traversed > 0) used.push_back(&s);
   }
+  parallelFor(used.size(), 1, [&](size_t i) { collect(*used[i]); });
+  std::vector<size_t> offset(used.size() + 1, 0);
+  for (size_t i = 0; i < used.size(); ++i) {
+    offset[i + 1] = offset[i] + used[i]->evidence.size();
+    stats_.traversed_cells += used[i]->traversed;
+  }
+  detail::reserveWithHeadroom(internals.evidence, offset.back());
+  internals.evidence.resize(offset.back());
+  parallelFor(used.size(), 1, [&](size_t i) {
+    std::copy(used[i]->evidence.begin(), used[i]->evidence.end(), internals.evidence.begin() + static_cast<std::ptrdiff_t>(offset[i]));
+  });
   detail::radixSort48(internals.evidence, internals.evidence_scratch,
-                      [](const RayEvidence& r) { return r.morton; });
+                      [](const RayEvidence& r) { return r.morton; },
+                      [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); },
+                      tree_.threads_ <= 1 ? 1 : 4 * tree_.threads_);
 }
 
 // ---- gather: one update per touched cell, Morton order ------------------------------
@@ -208,44 +224,80 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   const double logit_miss = logit(model.prob_miss);
   const auto& index = tree_.internals_->cells;
   const std::vector<RayEvidence>& evidence = tree_.internals_->evidence;
-  updates_.clear();
-  detail::reserveWithHeadroom(updates_, evidence.size() + grid.cells.size());
-  // Merge the sorted ray evidence (several entries per cell when several
-  // threads saw it) with the sorted local cells (the hits).
-  size_t e = 0, c = 0;
-  uint64_t m_c = grid.cells.empty() ? ~0ull : mortonCode(grid.cells[0].key);
-  while (e < evidence.size() || c < grid.cells.size()) {
-    const uint64_t m_e = e < evidence.size() ? evidence[e].morton : ~0ull;
-    CellUpdate u;
-    u.morton = std::min(m_e, m_c);
-    int64_t pass_fx = 0, decisive_fx = 0;
-    uint64_t miss_points = 0;
-    bool have_node = false;
-    for (; e < evidence.size() && evidence[e].morton == u.morton; ++e) {
-      const RayEvidence& r = evidence[e];
-      u.key = detail::unpackKey(r.packed_key);
-      pass_fx += r.pass_fx;
-      decisive_fx += r.decisive_fx;
-      miss_points += r.miss_points;
-      u.decisive_rays += r.decisive_rays;
-      if (r.node) u.node = r.node;
-      have_node = true;  // the ray step looked the cell up
-    }
-    if (c < grid.cells.size() && m_c == u.morton) {
-      u.key = grid.cells[c].key;
-      u.local_cell = static_cast<int32_t>(c);
-      u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
-      ++c;
-      m_c = c < grid.cells.size() ? mortonCode(grid.cells[c].key) : ~0ull;
-    }
-    if (!have_node) {
-      auto* const* node = index.find(detail::packKey(u.key));
-      u.node = node ? *node : nullptr;
-    }
-    u.other_log_odds = static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
-    u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
-    updates_.push_back(u);
+  std::vector<uint64_t> cell_morton(grid.cells.size());
+  for (size_t c = 0; c < grid.cells.size(); ++c) cell_morton[c] = mortonCode(grid.cells[c].key);
+
+  // Parts: Morton ranges that start where a cell's evidence starts, each
+  // merging its ray evidence (several entries per cell when several threads
+  // saw it) with its local cells (the hits). Concatenated in order, the
+  // parts are sorted.
+  const size_t parts = tree_.threads_ <= 1 ? 1 : 8 * tree_.threads_;
+  std::vector<size_t> e_begin(parts + 1, evidence.size());
+  std::vector<uint64_t> m_begin(parts + 1, ~0ull);
+  e_begin[0] = 0;
+  m_begin[0] = 0;
+  for (size_t p = 1; p < parts; ++p) {
+    size_t i = std::max(e_begin[p - 1], p * evidence.size() / parts);
+    while (i < evidence.size() && i > 0 && evidence[i].morton == evidence[i - 1].morton) ++i;
+    e_begin[p] = i;
+    m_begin[p] = i < evidence.size() ? evidence[i].morton : ~0ull;
   }
+  std::vector<std::vector<CellUpdate>>& out = tree_.internals_->update_parts;
+  out.resize(parts);
+  parallelFor(parts, 1, [&](size_t p) {
+    std::vector<CellUpdate>& part = out[p];
+    part.clear();
+    size_t e = e_begin[p];
+    const size_t e_end = e_begin[p + 1];
+    size_t c = static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m_begin[p]) -
+                                   cell_morton.begin());
+    const size_t c_end = p + 1 == parts ? grid.cells.size()
+                                        : static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(),
+                                                                               m_begin[p + 1]) -
+                                                              cell_morton.begin());
+    detail::reserveWithHeadroom(part, (e_end - e) + (c_end - c));
+    while (e < e_end || c < c_end) {
+      const uint64_t m_e = e < e_end ? evidence[e].morton : ~0ull;
+      const uint64_t m_c = c < c_end ? cell_morton[c] : ~0ull;
+      CellUpdate u;
+      u.morton = std::min(m_e, m_c);
+      int64_t pass_fx = 0, decisive_fx = 0;
+      uint64_t miss_points = 0;
+      bool have_node = false;
+      for (; e < e_end && evidence[e].morton == u.morton; ++e) {
+        const RayEvidence& r = evidence[e];
+        u.key = detail::unpackKey(r.packed_key);
+        pass_fx += r.pass_fx;
+        decisive_fx += r.decisive_fx;
+        miss_points += r.miss_points;
+        u.decisive_rays += r.decisive_rays;
+        if (r.node) u.node = r.node;
+        have_node = true;  // the ray step looked the cell up
+      }
+      if (c < c_end && m_c == u.morton) {
+        u.key = grid.cells[c].key;
+        u.local_cell = static_cast<int32_t>(c);
+        u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
+        ++c;
+      }
+      if (!have_node) {
+        auto* const* node = index.find(detail::packKey(u.key));
+        u.node = node ? *node : nullptr;
+      }
+      u.other_log_odds =
+          static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
+      u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
+      part.push_back(u);
+    }
+  });
+  std::vector<size_t> offset(parts + 1, 0);
+  for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + out[p].size();
+  updates_.clear();
+  detail::reserveWithHeadroom(updates_, offset.back());
+  updates_.resize(offset.back());
+  parallelFor(parts, 1, [&](size_t p) {
+    std::copy(out[p].begin(), out[p].end(), updates_.begin() + static_cast<std::ptrdiff_t>(offset[p]));
+  });
 }
 
 const CellUpdate* NdtUpdate::findUpdate(const octomap::OcTreeKey& key) const {
@@ -302,8 +354,45 @@ void NdtUpdate::mergeHit(NdtCell& cell, const LocalNdtCell& local) const {
   refreshGaussian(model, cell);
 }
 
+// What one part of the tree walk changed beyond its own nodes; merged (in
+// Morton order of the parts) once the parallel walk is done, so that the
+// cell index and the cluster index see a fixed sequence of changes.
+struct NdtUpdate::ApplyResult {
+  int64_t nodes_created = 0, nodes_deleted = 0;
+  size_t updated_cells = 0;
+  std::vector<std::pair<uint64_t, ClusteredNdtOcTreeNode*>> new_cells;  // payload created
+  std::vector<std::pair<uint64_t, uint32_t>> cleared_cells;  // payload cleared: key, cluster id
+};
+
+ClusteredNdtOcTreeNode* NdtUpdate::createChild(ClusteredNdtOcTreeNode* node, unsigned i,
+                                               ApplyResult& r) {
+  if (!node->children) {
+    node->children = new octomap::AbstractOcTreeNode*[8];
+    for (unsigned k = 0; k < 8; ++k) node->children[k] = nullptr;
+  }
+  auto* child = new ClusteredNdtOcTreeNode();
+  node->children[i] = child;
+  ++r.nodes_created;
+  return child;
+}
+
+bool NdtUpdate::pruneChildren(ClusteredNdtOcTreeNode* node, ApplyResult& r) {
+  if (!tree_.isNodeCollapsible(node)) return false;  // only payload-free leaves collapse
+  node->copyData(*tree_.getNodeChild(node, 0));
+  for (unsigned i = 0; i < 8; ++i) delete static_cast<ClusteredNdtOcTreeNode*>(node->children[i]);
+  delete[] node->children;
+  node->children = nullptr;
+  r.nodes_deleted += 8;
+  return true;
+}
+
+void NdtUpdate::clearCell(ClusteredNdtOcTreeNode& node, const CellUpdate& u, ApplyResult& r) {
+  r.cleared_cells.emplace_back(detail::packKey(u.key), node.payload()->cluster);
+  node.clearPayload();
+}
+
 void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
-                          const LocalNdtGrid& grid, Clamp clamp) {
+                          const LocalNdtGrid& grid, Clamp clamp, ApplyResult& r) {
   const double lo = clamp == Clamp::Ndt ? tree_.sensor_model_.clamp_min_log_odds
                                         : static_cast<double>(tree_.clamping_thres_min);
   const double hi = clamp == Clamp::Ndt ? tree_.sensor_model_.clamp_max_log_odds
@@ -314,7 +403,7 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
   if (value < lo) value = static_cast<float>(lo);
   if (value > hi) value = static_cast<float>(hi);
   node.setLogOdds(value);
-  if (value != before) ++stats_.updated_cells;
+  if (value != before) ++r.updated_cells;
 
   const bool occupied = tree_.isNodeOccupied(node);
   const double gamma = tree_.clustering_.evidence_decay;
@@ -323,7 +412,7 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
   if (u.local_cell >= 0 && occupied) {
     if (!cell) {
       cell = &node.ensurePayload();
-      tree_.internals_->cells[detail::packKey(u.key)] = &node;
+      r.new_cells.emplace_back(detail::packKey(u.key), &node);
     }
     mergeHit(*cell, grid.cells[u.local_cell]);
   }
@@ -345,16 +434,23 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
     // step clears ghosts once none remains. Everything else follows NDT-OM
     // step 5: a free cell holds no Gaussian, labels or evidence.
     const bool ghost = cell->cluster != 0 && clusteringActive(tree_) && tree_.clustering_.keep_ghosts;
-    if (!ghost) forgetCell(tree_, u.key);
+    if (!ghost) clearCell(node, u, r);
   }
 }
 
 void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
                             CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid,
-                            Clamp clamp) {
+                            Clamp clamp, ApplyResult& r, std::vector<ApplyTask>* split,
+                            size_t split_size, std::vector<ClusteredNdtOcTreeNode*>* top) {
   const unsigned tree_depth = tree_.tree_depth;
   if (depth == tree_depth) {
-    applyLeaf(*node, *begin, grid, clamp);
+    applyLeaf(*node, *begin, grid, clamp, r);
+    return;
+  }
+  // Splitting for the parallel walk: ranges small enough become tasks; the
+  // nodes above them are finished afterwards, bottom-up (`top`, post-order).
+  if (split && (static_cast<size_t>(end - begin) <= split_size || depth + 4 >= tree_depth)) {
+    split->push_back({node, depth, just_created, begin, end});
     return;
   }
   const unsigned shift = 3u * (tree_depth - 1u - depth);
@@ -365,16 +461,22 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
     bool created = false;
     if (!tree_.nodeChildExists(node, child)) {
       if (!tree_.nodeHasChildren(node) && !just_created) {
-        tree_.expandNode(node);  // a pruned node: its children inherit its value
+        // A pruned node: its children inherit its value (it holds no payload).
+        for (unsigned k = 0; k < 8; ++k) createChild(node, k, r)->copyData(*node);
       } else {
-        tree_.createNodeChild(node, child);
+        createChild(node, child, r);
         created = true;
       }
     }
-    applyRecurs(tree_.getNodeChild(node, child), depth + 1, created, it, next, grid, clamp);
+    applyRecurs(tree_.getNodeChild(node, child), depth + 1, created, it, next, grid, clamp, r,
+                split, split_size, top);
     it = next;
   }
-  if (!tree_.pruneNode(node)) node->updateOccupancyChildren();
+  if (split) {
+    top->push_back(node);
+    return;
+  }
+  if (!pruneChildren(node, r)) node->updateOccupancyChildren();
 }
 
 void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
@@ -385,8 +487,56 @@ void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
     ++tree_.tree_size;
     created_root = true;
   }
-  applyRecurs(tree_.root, 0, created_root, updates_.data(), updates_.data() + updates_.size(),
-              grid, clamp);
+  CellUpdate* begin = updates_.data();
+  CellUpdate* end = begin + updates_.size();
+  std::vector<ApplyResult> results(1);
+  if (tree_.threads_ <= 1 || updates_.size() < 4096) {
+    applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0]);
+  } else {
+    // Disjoint subtrees in parallel; a subtree's nodes are touched by its
+    // task only, and what reaches beyond them waits in its ApplyResult.
+    std::vector<ApplyTask> tasks;
+    std::vector<ClusteredNdtOcTreeNode*> top;
+    const size_t split_size = std::max<size_t>(512, updates_.size() / (16 * tree_.threads_));
+    applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0], &tasks,
+                split_size, &top);
+    results.resize(tasks.size() + 1);
+    parallelFor(tasks.size(), 1, [&](size_t i) {
+      const ApplyTask& t = tasks[i];
+      applyRecurs(t.node, t.depth, t.just_created, t.begin, t.end, grid, clamp, results[i + 1]);
+    });
+    for (ClusteredNdtOcTreeNode* node : top)  // post-order: children first
+      if (!pruneChildren(node, results[0])) node->updateOccupancyChildren();
+  }
+  // The cell index and the clusters learn of the changes in Morton order.
+  auto& cells = tree_.internals_->cells;
+  for (const ApplyResult& r : results) {
+    tree_.tree_size = static_cast<size_t>(static_cast<int64_t>(tree_.tree_size) + r.nodes_created -
+                                          r.nodes_deleted);
+    stats_.updated_cells += r.updated_cells;
+    for (const auto& [packed, node] : r.new_cells) cells[packed] = node;
+    for (const auto& [packed, cluster] : r.cleared_cells) {
+      cells.erase(packed);
+      if (cluster == 0) continue;
+      ClusterIndex& clusters = tree_.clusters_;
+      const uint32_t root = clusters.find(cluster);
+      clusters.removeMember(root, detail::unpackKey(packed));
+      if (clusters.cluster(root).members.empty()) clusters.release(root);
+    }
+  }
+  tree_.size_changed = true;
+}
+
+void NdtUpdate::parallelFor(size_t n, size_t grain, const std::function<void(size_t)>& f) {
+  if (tree_.threads_ <= 1 || n <= 1) {
+    for (size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  tree_.internals_->arena(tree_.threads_).execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i != r.end(); ++i) f(i);
+    });
+  });
 }
 
 // ---- the pipelines -----------------------------------------------------------------
@@ -402,7 +552,9 @@ void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
   limits.max_range_m = maxrange > 0.0 ? maxrange : model.max_range_m;
   // 1. scan-local NDT grid
   auto t = Clock::now();
-  const LocalNdtGrid grid = buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits);
+  const LocalNdtGrid grid =
+      buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits,
+                        [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); });
   stats_.seconds_local_grid = since(t);
   stats_.points_in = points.size();
   stats_.points_used = grid.points_used;

@@ -12,11 +12,13 @@
 // OcTreeKey.h needs these first.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <octomap/OcTreeKey.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "cndt_octomap/ClusteredNdtOcTree.h"
@@ -46,16 +48,6 @@ struct PassRecord {
   uint32_t decisive_rays = 0;
 };
 
-/// One thread's ray tables, kept from scan to scan.
-struct RayScratch {
-  detail::ScanBlockMap<TraversalEntry> map;
-  std::vector<PassRecord> passes;
-  size_t traversed = 0;
-  // The block of the last voxel visited: most steps of a ray stay in it.
-  detail::ScanBlockMap<TraversalEntry>::Block* last_block = nullptr;
-  uint64_t last_block_key = 0;
-};
-
 /// A cell's ray evidence from one thread, sortable by Morton code.
 struct RayEvidence {
   uint64_t morton = 0;
@@ -63,6 +55,17 @@ struct RayEvidence {
   int64_t pass_fx = 0, decisive_fx = 0;
   ClusteredNdtOcTreeNode* node = nullptr;
   uint32_t miss_points = 0, decisive_rays = 0;
+};
+
+/// One thread's ray tables, kept from scan to scan.
+struct RayScratch {
+  detail::ScanBlockMap<TraversalEntry> map;
+  std::vector<PassRecord> passes;
+  std::vector<RayEvidence> evidence;  ///< this thread's table as records
+  size_t traversed = 0;
+  // The block of the last voxel visited: most steps of a ray stay in it.
+  detail::ScanBlockMap<TraversalEntry>::Block* last_block = nullptr;
+  uint64_t last_block_key = 0;
 };
 
 /// One map cell to update, in Morton order.
@@ -118,11 +121,26 @@ class NdtUpdate {
   friend class ClusterUpdate;
   void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
   void gatherUpdates(const LocalNdtGrid& grid);
+  struct ApplyResult;
+  struct ApplyTask {
+    ClusteredNdtOcTreeNode* node;
+    unsigned depth;
+    bool just_created;
+    CellUpdate* begin;
+    CellUpdate* end;
+  };
   void applyUpdates(const LocalNdtGrid& grid, Clamp clamp);
   void applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
-                   CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid, Clamp clamp);
+                   CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid, Clamp clamp,
+                   ApplyResult& r, std::vector<ApplyTask>* split = nullptr, size_t split_size = 0,
+                   std::vector<ClusteredNdtOcTreeNode*>* top = nullptr);
   void applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u, const LocalNdtGrid& grid,
-                 Clamp clamp);
+                 Clamp clamp, ApplyResult& r);
+  ClusteredNdtOcTreeNode* createChild(ClusteredNdtOcTreeNode* node, unsigned i, ApplyResult& r);
+  bool pruneChildren(ClusteredNdtOcTreeNode* node, ApplyResult& r);
+  void clearCell(ClusteredNdtOcTreeNode& node, const CellUpdate& u, ApplyResult& r);
+  /// f(i) for i in [0, n), on the tree's threads (in order on one thread).
+  void parallelFor(size_t n, size_t grain, const std::function<void(size_t)>& f);
   void mergeHit(NdtCell& cell, const LocalNdtCell& local) const;
 
   ClusteredNdtOcTree& tree_;

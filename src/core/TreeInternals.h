@@ -4,6 +4,9 @@
 // model on every traversed voxel instead of a root-to-leaf search.
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
+
+#include <memory>
 
 #include <vector>
 
@@ -25,6 +28,21 @@ struct ClusteredNdtOcTree::Internals {
   tbb::enumerable_thread_specific<RayScratch> thread_rays;
   std::vector<RayEvidence> evidence, evidence_scratch;
   std::vector<CellUpdate> updates, updates_merged;
+  std::vector<std::vector<CellUpdate>> update_parts;
+
+  /// The task arena of `threads` threads (recreated when the count changes):
+  /// the thread count is this tree's setting, never a process-wide one.
+  tbb::task_arena& arena(unsigned threads) {
+    if (!arena_ || arena_threads_ != threads) {
+      arena_ = std::make_unique<tbb::task_arena>(static_cast<int>(threads));
+      arena_threads_ = threads;
+    }
+    return *arena_;
+  }
+
+ private:
+  std::unique_ptr<tbb::task_arena> arena_;
+  unsigned arena_threads_ = 0;
 };
 
 }  // namespace cndt

@@ -1,0 +1,97 @@
+#pragma once
+// The paper's experiments on logged sequences, end to end: read the scans,
+// build the map of one variant exactly as `cndt map` does, measure it. The
+// pieces (insertScan and the metrics) are usable on their own; these
+// runners only compose them. Nothing here prints: progress goes to a
+// callback, which may throw to stop a run.
+//
+// Sequences are anything cndt::io::openScanSource opens (SemanticKITTI
+// folders, PCD folders, ...) with labels in the SemanticKITTI encoding.
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <octomap/Pointcloud.h>
+
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "cndt_octomap/eval/DynamicDensity.h"
+#include "cndt_octomap/eval/Lifelong.h"
+#include "cndt_octomap/eval/MapVariant.h"
+#include "cndt_octomap/eval/PointAccuracy.h"
+
+namespace cndt::eval {
+
+/// Which scans of a sequence to use, by 0-based position: first..last
+/// (inclusive, clipped to the sequence) every `step`.
+struct ScanSelection {
+  size_t first = 0;
+  size_t last = std::numeric_limits<size_t>::max();
+  size_t step = 1;
+  /// The positions selected in a sequence of `scan_count` scans; throws
+  /// std::invalid_argument for step 0 or first beyond the end.
+  std::vector<size_t> positions(size_t scan_count) const;
+};
+
+struct RunSettings {
+  double resolution_m = 0.6;  ///< edge of the finest cell (m)
+  unsigned threads = 1;       ///< threads of the map update and the point look-ups
+  ScanSelection scans;        ///< of each sequence (both sequences of a lifelong run)
+  bool accuracy = true;       ///< dynamic runs: the point-wise SA/DA pass (a second read of every scan)
+  LifelongSettings lifelong;
+};
+
+/// A new empty map set up for the variant.
+std::unique_ptr<ClusteredNdtOcTree> makeMap(const MapVariant& variant, double resolution_m, unsigned threads);
+
+/// Inserts one labelled scan (world frame) as `cndt map` does: in octomap
+/// mode points closer than the sensor model's min_range_m are dropped and
+/// its max_range_m is OctoMap's maxrange (rays of farther points still
+/// clear free space); the NDT modes apply both limits themselves. Labels may
+/// be empty (an unlabelled scan).
+void insertScan(ClusteredNdtOcTree& map, const octomap::Pointcloud& points, const std::vector<uint32_t>& labels,
+                const octomap::point3d& origin);
+
+/// Called after each scan a runner inserts or evaluates, with the count
+/// done so far within the run.
+using ScanCallback = std::function<void(size_t done)>;
+
+struct DynamicRun {
+  size_t scans = 0;             ///< scans inserted
+  DensityResult density;
+  bool accuracy_measured = false;
+  AccuracyCounts accuracy;
+  double map_seconds = 0.0;     ///< building the map
+  double eval_seconds = 0.0;    ///< the SA/DA pass
+};
+
+/// Builds the variant's map of `sequence` and measures dynamic-cell density
+/// and (settings.accuracy) SA/DA over the same scans. Throws
+/// cndt::InputError for unreadable input or a sequence without labels.
+DynamicRun runDynamicEvaluation(const std::string& sequence, const MapVariant& variant,
+                                const RunSettings& settings, const ScanCallback& progress = {});
+
+struct LifelongRun {
+  size_t scans_before = 0, scans_after = 0;
+  std::vector<DepartedObject> departed;
+  std::vector<StayingObject> staying;
+  std::vector<ArrivedObject> arrived;
+  std::vector<LifelongScan> curve;  ///< one entry per scan of the update
+  size_t damaged_staying = 0;
+  double box_margin_m = 0.0;
+  double seconds = 0.0;
+};
+
+/// Builds the variant's map of `before`, then updates it scan by scan with
+/// `after`, measuring after each scan against the ground truth of `after`
+/// (objects.csv and boxes.csv in its folder, as `cndt sim` writes them; both
+/// sequences in one world frame). Throws cndt::InputError when the ground
+/// truth is missing or malformed.
+LifelongRun runLifelongEvaluation(const std::string& before, const std::string& after,
+                                  const MapVariant& variant, const RunSettings& settings,
+                                  const ScanCallback& progress = {});
+
+}  // namespace cndt::eval
