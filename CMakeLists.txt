@@ -12,6 +12,7 @@ option(CNDT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CNDT_BUILD_BENCHMARKS "Build the benchmarks in bench/ (Google Benchmark)" ON)
 option(CNDT_BUILD_TOOLS "Build the cndt command" ON)
 option(CNDT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(CNDT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang; see scripts/fuzz.sh)" OFF)
 set(CNDT_SKIP_MODULES "" CACHE STRING "Modules (io, sim, eval, localization) not to build, for partial builds")
 set(CNDT_SANITIZERS "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
@@ -24,6 +25,15 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CndtTargetOptions)
 include(GNUInstallDirs)
 
+if(CNDT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CNDT_BUILD_FUZZERS needs clang (CXX=clang++)")
+  endif()
+  # Coverage for the fuzzer and AddressSanitizer everywhere, the fuzzer's
+  # main only in the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(CNDT_SANITIZERS)
   add_compile_options(-fsanitize=${CNDT_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${CNDT_SANITIZERS})
@@ -50,6 +60,10 @@ endif()
 
 if(CNDT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(CNDT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install and package export ---------------------------------------------

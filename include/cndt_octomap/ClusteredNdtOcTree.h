@@ -165,6 +165,8 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
  private:
   friend class NdtUpdate;
   friend class ClusterUpdate;
+  friend std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream&, const std::string&);
+  void readOtStream(std::istream& in, const std::string& source);
   void rebuildIndices();
   bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
                            const octomap::OcTreeKey& key);
@@ -187,5 +189,9 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
 /// Reads a native .ot file; the same errors as the file constructor.
 std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(const std::string& ot_file);
+/// Reads a native .ot from a stream (OctoMap's text header included);
+/// `source` names it in errors. Throws cndt::MapFormatError.
+std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream& in,
+                                                           const std::string& source = "stream");
 
 }  // namespace cndt

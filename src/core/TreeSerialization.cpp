@@ -357,23 +357,33 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
   return s;
 }
 
-ClusteredNdtOcTree::ClusteredNdtOcTree(const std::string& ot_file) : ClusteredNdtOcTree(0.1) {
-  std::ifstream in(ot_file, std::ios::binary);
-  if (!in.is_open()) throw FileError(ot_file, "cannot open the map file");
+void ClusteredNdtOcTree::readOtStream(std::istream& in, const std::string& source) {
   try {
     const OtHeader h = readOtHeader(in);
     if (h.id != getTreeType())
-      throw MapFormatError("the map is an octomap::" + h.id + ", not a ClusteredNdtOcTree (" +
-                           "convert it with `cndt map` or read it with octomap::AbstractOcTree::read)");
+      throw MapFormatError("the map is an octomap::" + h.id +
+                           ", not a ClusteredNdtOcTree (read it with octomap::AbstractOcTree::read)");
     this->setResolution(h.res);
     readData(in);
   } catch (const MapFormatError& e) {
-    throw MapFormatError(ot_file + ": " + e.what());
+    throw MapFormatError(source + ": " + e.what());
   }
+}
+
+ClusteredNdtOcTree::ClusteredNdtOcTree(const std::string& ot_file) : ClusteredNdtOcTree(0.1) {
+  std::ifstream in(ot_file, std::ios::binary);
+  if (!in.is_open()) throw FileError(ot_file, "cannot open the map file");
+  readOtStream(in, ot_file);
 }
 
 std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(const std::string& ot_file) {
   return std::make_unique<ClusteredNdtOcTree>(ot_file);
+}
+
+std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream& in, const std::string& source) {
+  auto tree = std::make_unique<ClusteredNdtOcTree>(0.1);
+  tree->readOtStream(in, source);
+  return tree;
 }
 
 // ---- .bt export without touching the map ------------------------------------------

@@ -30,8 +30,11 @@
 //   arrivals         occupied cells carrying the label of objects that
 //                    arrived (status `arrived`).
 // A departed object's former place is "seen" from the first scan with at
-// least min_rays_seen rays (sensor origin to point) crossing its box; the
-// scans needed to remove it count from there.
+// least min_rays_seen rays (sensor origin to point) crossing the core of its
+// box (the box scaled by seen_core_scale about its centre): a ray through
+// the core would have hit the object, while one through a corner of the box
+// may pass over a bonnet or under a mirror. The scans needed to remove it
+// count from there.
 
 #include <cstddef>
 #include <cstdint>
@@ -50,8 +53,11 @@ struct LifelongSettings {
   /// Cells whose centre lies within an object's box grown by this count as
   /// the object's (m); negative: half a cell diagonal (0.52 m at 0.6 m).
   double box_margin_m = -1.0;
-  /// Rays through a departed object's former box that make its place seen.
+  /// Rays through the core of a departed object's former box that make its
+  /// place seen (>= 1).
   size_t min_rays_seen = 10;
+  /// The core: the box scaled by this about its centre, in (0, 1].
+  double seen_core_scale = 0.5;
   /// A staying object that lost at least this share of its cells counts as
   /// damaged (wrongly removed with the departed one), in (0, 1].
   double damaged_fraction = 0.5;

@@ -109,6 +109,15 @@ struct NdtMclStepStats {
   double seconds_total = 0.0;
 };
 
+/// The score of one pose, computed directly from the formula (the filter's
+/// hot loop computes the same in its own arrangement, from a single-
+/// precision copy of the map's Gaussians): 1 + sum over the scan cells n
+/// whose transformed mean falls in a map cell m with a Gaussian of
+/// c + (1 - c) exp(-d2 l_n / 2). `matched`, if given, receives the number
+/// of those cells.
+double ndtMclScore(const MapGaussianGrid& map, const std::vector<ScanCell>& cells_sensor,
+                   const Eigen::Isometry3d& T_world_sensor, double c, double d2, size_t* matched = nullptr);
+
 class NdtMcl {
  public:
   /// Caches the map's Gaussians (MapGaussianGrid); the map is only read and
@@ -127,6 +136,13 @@ class NdtMcl {
   /// increments are taken from it, and z from its change.
   void initialize(const Eigen::Isometry3d& T_world_start, const Eigen::Isometry3d& T_odom_sensor);
 
+  /// Starts from the given particles (equal weights) instead of the uniform
+  /// box: for a multi-hypothesis start or a filter resumed elsewhere. `z_m`
+  /// is the sensor's height in the map frame at this instant. If their
+  /// number differs from N, the first update resamples them to N.
+  /// Reseeds the generator. Throws std::invalid_argument for no particles.
+  void initialize(const std::vector<Pose2>& particles, const Eigen::Isometry3d& T_odom_sensor, double z_m);
+
   /// One filter step with the odometry pose of the scan and the scan's
   /// points in the sensor frame. Returns the new estimate of T_world_sensor.
   /// Throws std::logic_error before initialize().
@@ -144,6 +160,7 @@ class NdtMcl {
  private:
   struct Workers;  // the task arena (TBB stays out of this header)
 
+  void start(const Eigen::Isometry3d& T_odom_sensor, double z_m);
   void predict(const Pose2& increment);
   void scoreParticles(const std::vector<ScanCell>& cells, const Attitude& attitude, std::vector<double>& scores,
                       std::vector<uint32_t>& matched) const;
