@@ -6,3 +6,11 @@ add_executable(bench_update bench_update.cpp BenchData.cpp)
 target_link_libraries(bench_update PRIVATE cndt_octomap cndt_octomap_io benchmark::benchmark)
 target_compile_definitions(bench_update PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
 cndt_set_warnings(bench_update)
+
+# Long simulated runs: per-scan time as the map grows, memory over 5000 scans.
+if(TARGET cndt_octomap_sim)
+  add_executable(bench_soak bench_soak.cpp BenchData.cpp)
+  target_link_libraries(bench_soak PRIVATE cndt_octomap cndt_octomap_io cndt_octomap_sim)
+  target_compile_definitions(bench_soak PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
+  cndt_set_warnings(bench_soak)
+endif()
