@@ -13,4 +13,8 @@ if(TARGET cndt_octomap_sim)
   target_link_libraries(bench_soak PRIVATE cndt_octomap cndt_octomap_io cndt_octomap_sim)
   target_compile_definitions(bench_soak PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
   cndt_set_warnings(bench_soak)
+  # The free-side clamp's default, chosen by measurement on simulated traffic.
+  add_executable(bench_free_clamp bench_free_clamp.cpp)
+  target_link_libraries(bench_free_clamp PRIVATE cndt_octomap cndt_octomap_sim)
+  cndt_set_warnings(bench_free_clamp)
 endif()
