@@ -101,7 +101,8 @@ std::string KittiSequence::describe() const {
     labels = "labels";
   else if (labelled_frames_ > 0)
     labels = "labels for " + std::to_string(labelled_frames_) + " of them";
-  return "SemanticKITTI sequence " + folder_ + " (" + std::to_string(frames_.size()) + " scans, " + labels +
+  return "SemanticKITTI sequence " + folder_ + " (" + std::to_string(frames_.size()) +
+         (frames_.size() == 1 ? " scan, " : " scans, ") + labels +
          "; " + pose_note_ + ")";
 }
 

@@ -103,7 +103,8 @@ Scan Log2GraphSource::read(size_t i) const {
 }
 
 std::string Log2GraphSource::describe() const {
-  return "log2graph log " + path_ + " (" + std::to_string(nodes_.size()) + " scans; " +
+  return "log2graph log " + path_ + " (" + std::to_string(nodes_.size()) +
+         (nodes_.size() == 1 ? " scan; " : " scans; ") +
          (identity_poses_ ? "identity poses" : "NODE poses") + ")";
 }
 

@@ -165,7 +165,8 @@ Scan ScanGraphSource::read(size_t i) const {
 }
 
 std::string ScanGraphSource::describe() const {
-  return "OctoMap ScanGraph " + path_ + " (" + std::to_string(nodes_.size()) + " scans, " +
+  return "OctoMap ScanGraph " + path_ + " (" + std::to_string(nodes_.size()) +
+         (nodes_.size() == 1 ? " scan, " : " scans, ") +
          std::to_string(total_points_) + " points, " + std::to_string(n_edges_) + " edges; " +
          (identity_poses_ ? "identity poses" : "node poses") + ")";
 }
