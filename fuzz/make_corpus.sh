@@ -18,7 +18,7 @@ seed fuzz_kitti "$data/semantickitti-tiny/sequences/00/labels/000000.label" 311 
 seed fuzz_pcd "$data/pcd/251370668.pcd" ""
 seed fuzz_scan_graph "$data/octomap/spherical_scan.graph" ""
 seed fuzz_xyz "$data/octomap/scan.dat.bz2" 001                                    # bzip2
-{ printf '\000'; bzcat "$data/octomap/scan.dat.bz2" | head -c 4096; } > "$out/fuzz_xyz/scan.dat"
+{ printf '\000'; bzcat "$data/octomap/scan.dat.bz2" 2>/dev/null | head -c 4096 || true; } > "$out/fuzz_xyz/scan.dat"
 printf 'NODE 1 0 -0.5 0 0 0.1\n0.1 0.2 0.3\n1 2 3\nNODE 0 0 0 0 0 0\n4 5 6\n' > "$out/fuzz_log2graph/small.log"
 printf '\0021 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0.5 0 1 0 0 0 0 1 0\n' > "$out/fuzz_kitti/poses.txt"
 printf '\003P0: 1 0 0 0 0 1 0 0 0 0 1 0\nTr: 0 -1 0 0 0 0 -1 0 1 0 0 0\n' > "$out/fuzz_kitti/calib.txt"
