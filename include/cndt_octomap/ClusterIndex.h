@@ -4,6 +4,10 @@
 // its member cells, their count and the cluster's label. Cells store their
 // cluster id; ids are made canonical (every cell names its root) at the end
 // of every scan, so ids seen through the API are always roots.
+//
+// Storage grows with the clusters in use, not with the ids handed out: live
+// clusters sit in a hash map and free ids below the high-water mark are kept
+// as intervals (so a corrupt file's huge id cannot allocate anything).
 
 // OcTreeKey.h needs these first.
 #include <cstddef>
@@ -13,7 +17,8 @@
 #include <octomap/OcTreeKey.h>
 
 #include <cstdint>
-#include <set>
+#include <map>
+#include <unordered_map>
 #include <vector>
 
 namespace cndt {
@@ -60,13 +65,23 @@ class ClusterIndex {
   /// Frees every absorbed id (call after relabelling their cells).
   void canonicalize();
 
-  bool isLive(uint32_t id) const { return id < clusters_.size() && clusters_[id].live; }
-  const Cluster& cluster(uint32_t id) const { return clusters_[id]; }
-  Cluster& cluster(uint32_t id) { return clusters_[id]; }
+  bool isLive(uint32_t id) const {
+    auto it = clusters_.find(id);
+    return it != clusters_.end() && it->second.live;
+  }
+  /// The cluster of a live id (precondition: isLive(id) or absorbed this scan).
+  const Cluster& cluster(uint32_t id) const { return clusters_.at(id); }
+  Cluster& cluster(uint32_t id) { return clusters_.at(id); }
   /// Number of live root clusters.
   size_t count() const { return live_roots_; }
-  /// One past the largest id ever handed out.
-  uint32_t idCapacity() const { return static_cast<uint32_t>(clusters_.size()); }
+  /// One past the largest id in use (ids above are free).
+  uint32_t idCapacity() const { return next_id_; }
+  /// f(id, cluster) for every live root cluster, in no particular order.
+  template <typename F>
+  void forEachRoot(F&& f) {
+    for (auto& [id, c] : clusters_)
+      if (c.live && c.parent == id) f(id, c);
+  }
   /// Size of the largest cluster (members), 0 without clusters.
   size_t largestClusterSize() const;
   /// Heap bytes held by the index.
@@ -80,8 +95,8 @@ class ClusterIndex {
       uint32_t id;
       uint16_t label, instance;
     };
-    uint32_t id_capacity = 1;
-    std::vector<Entry> live;
+    uint32_t id_capacity = 1;  ///< one past the largest live id
+    std::vector<Entry> live;   ///< sorted by id
   };
   Snapshot snapshot() const;
   /// Restores ids from a snapshot (members empty). Throws std::invalid_argument
@@ -89,8 +104,11 @@ class ClusterIndex {
   void restore(const Snapshot& s);
 
  private:
-  std::vector<Cluster> clusters_ = std::vector<Cluster>(1);  // id 0 = "no cluster"
-  std::set<uint32_t> free_ids_;
+  void freeId(uint32_t id);
+
+  std::unordered_map<uint32_t, Cluster> clusters_;  // live ids (and ids absorbed this scan)
+  std::map<uint32_t, uint32_t> free_ranges_;         // free ids [first, last] below next_id_
+  uint32_t next_id_ = 1;                             // id 0 = "no cluster"
   std::vector<uint32_t> absorbed_;
   size_t live_roots_ = 0;
 };

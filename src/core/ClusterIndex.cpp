@@ -1,18 +1,22 @@
 #include "cndt_octomap/ClusterIndex.h"
 
 #include <algorithm>
+#include <new>
 #include <stdexcept>
 
 namespace cndt {
 
 uint32_t ClusterIndex::create(uint16_t label, uint16_t instance) {
   uint32_t id;
-  if (!free_ids_.empty()) {
-    id = *free_ids_.begin();
-    free_ids_.erase(free_ids_.begin());
+  if (!free_ranges_.empty()) {  // the smallest free id
+    auto first = free_ranges_.begin();
+    id = first->first;
+    const uint32_t last = first->second;
+    free_ranges_.erase(first);
+    if (id < last) free_ranges_.emplace(id + 1, last);
   } else {
-    id = static_cast<uint32_t>(clusters_.size());
-    clusters_.emplace_back();
+    if (next_id_ == UINT32_MAX) throw std::bad_alloc();
+    id = next_id_++;
   }
   Cluster& c = clusters_[id];
   c = Cluster{};
@@ -26,17 +30,18 @@ uint32_t ClusterIndex::create(uint16_t label, uint16_t instance) {
 
 uint32_t ClusterIndex::find(uint32_t id) {
   uint32_t root = id;
-  while (clusters_[root].parent != root) root = clusters_[root].parent;
-  while (clusters_[id].parent != root) {  // path compression
-    const uint32_t next = clusters_[id].parent;
-    clusters_[id].parent = root;
+  while (clusters_.at(root).parent != root) root = clusters_.at(root).parent;
+  while (clusters_.at(id).parent != root) {  // path compression
+    Cluster& c = clusters_.at(id);
+    const uint32_t next = c.parent;
+    c.parent = root;
     id = next;
   }
   return root;
 }
 
 uint32_t ClusterIndex::findConst(uint32_t id) const {
-  while (clusters_[id].parent != id) id = clusters_[id].parent;
+  while (clusters_.at(id).parent != id) id = clusters_.at(id).parent;
   return id;
 }
 
@@ -46,10 +51,10 @@ uint32_t ClusterIndex::unite(uint32_t a, uint32_t b) {
   if (a == b) return a;
   // Union by size; equal sizes keep the smaller id, so the result does not
   // depend on the order of the arguments.
-  const size_t sa = clusters_[a].members.size(), sb = clusters_[b].members.size();
+  const size_t sa = clusters_.at(a).members.size(), sb = clusters_.at(b).members.size();
   if (sb > sa || (sb == sa && b < a)) std::swap(a, b);
-  Cluster& root = clusters_[a];
-  Cluster& absorbed = clusters_[b];
+  Cluster& root = clusters_.at(a);
+  Cluster& absorbed = clusters_.at(b);
   root.members.insert(root.members.end(), absorbed.members.begin(), absorbed.members.end());
   absorbed.members.clear();
   absorbed.members.shrink_to_fit();
@@ -59,21 +64,49 @@ uint32_t ClusterIndex::unite(uint32_t a, uint32_t b) {
   return a;
 }
 
+void ClusterIndex::freeId(uint32_t id) {
+  clusters_.erase(id);
+  if (id + 1 == next_id_) {
+    // The top id: lower the high-water mark past any free ranges below it.
+    --next_id_;
+    while (!free_ranges_.empty()) {
+      auto last = std::prev(free_ranges_.end());
+      if (last->second + 1 != next_id_) break;
+      next_id_ = last->first;
+      free_ranges_.erase(last);
+    }
+    return;
+  }
+  // Insert [id, id] merging with its neighbours.
+  uint32_t first = id, last = id;
+  auto next = free_ranges_.lower_bound(id);
+  if (next != free_ranges_.end() && next->first == id + 1) {
+    last = next->second;
+    next = free_ranges_.erase(next);
+  }
+  if (next != free_ranges_.begin()) {
+    auto prev = std::prev(next);
+    if (prev->second + 1 == id) {
+      first = prev->first;
+      free_ranges_.erase(prev);
+    }
+  }
+  free_ranges_.emplace(first, last);
+}
+
 void ClusterIndex::release(uint32_t id) {
-  Cluster& c = clusters_[id];
-  if (!c.live) return;
-  if (c.parent == id) --live_roots_;
-  c = Cluster{};
-  c.parent = id;
-  free_ids_.insert(id);
+  auto it = clusters_.find(id);
+  if (it == clusters_.end() || !it->second.live) return;
+  if (it->second.parent == id) --live_roots_;
+  freeId(id);
 }
 
 void ClusterIndex::addMember(uint32_t root, const octomap::OcTreeKey& key) {
-  clusters_[root].members.push_back(key);
+  clusters_.at(root).members.push_back(key);
 }
 
 bool ClusterIndex::removeMember(uint32_t root, const octomap::OcTreeKey& key) {
-  auto& m = clusters_[root].members;
+  auto& m = clusters_.at(root).members;
   auto it = std::find(m.begin(), m.end(), key);
   if (it == m.end()) return false;
   *it = m.back();
@@ -82,26 +115,21 @@ bool ClusterIndex::removeMember(uint32_t root, const octomap::OcTreeKey& key) {
 }
 
 void ClusterIndex::canonicalize() {
-  for (uint32_t id : absorbed_) {
-    Cluster& c = clusters_[id];
-    c = Cluster{};
-    c.parent = id;
-    free_ids_.insert(id);
-  }
+  for (uint32_t id : absorbed_) freeId(id);
   absorbed_.clear();
 }
 
 size_t ClusterIndex::largestClusterSize() const {
   size_t best = 0;
-  for (size_t id = 1; id < clusters_.size(); ++id)
-    if (clusters_[id].live && clusters_[id].parent == id)
-      best = std::max(best, clusters_[id].members.size());
+  for (const auto& [id, c] : clusters_)
+    if (c.live && c.parent == id) best = std::max(best, c.members.size());
   return best;
 }
 
 size_t ClusterIndex::memoryUsage() const {
-  size_t bytes = clusters_.capacity() * sizeof(Cluster) + free_ids_.size() * 40;
-  for (const auto& c : clusters_) bytes += c.members.capacity() * sizeof(octomap::OcTreeKey);
+  size_t bytes = clusters_.size() * (sizeof(Cluster) + 2 * sizeof(void*) + sizeof(uint32_t)) +
+                 clusters_.bucket_count() * sizeof(void*) + free_ranges_.size() * 48;
+  for (const auto& [id, c] : clusters_) bytes += c.members.capacity() * sizeof(octomap::OcTreeKey);
   return bytes;
 }
 
@@ -109,30 +137,30 @@ void ClusterIndex::clear() { *this = ClusterIndex(); }
 
 ClusterIndex::Snapshot ClusterIndex::snapshot() const {
   Snapshot s;
-  s.id_capacity = static_cast<uint32_t>(clusters_.size());
-  for (uint32_t id = 1; id < clusters_.size(); ++id) {
-    const Cluster& c = clusters_[id];
+  s.id_capacity = next_id_;
+  for (const auto& [id, c] : clusters_)
     if (c.live && c.parent == id) s.live.push_back({id, c.label, c.instance});
-  }
+  std::sort(s.live.begin(), s.live.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   return s;
 }
 
 void ClusterIndex::restore(const Snapshot& s) {
-  if (s.id_capacity < 1) throw std::invalid_argument("cluster id capacity must be >= 1");
   ClusterIndex fresh;
-  fresh.clusters_.assign(s.id_capacity, Cluster{});
-  for (uint32_t id = 0; id < s.id_capacity; ++id) fresh.clusters_[id].parent = id;
+  uint32_t expected = 1;  // the free ranges are the gaps between live ids
   for (const auto& e : s.live) {
-    if (e.id == 0 || e.id >= s.id_capacity || fresh.clusters_[e.id].live)
-      throw std::invalid_argument("invalid or repeated cluster id");
+    if (e.id == 0 || e.id < expected) throw std::invalid_argument("invalid or repeated cluster id");
+    if (e.id > expected) fresh.free_ranges_.emplace(expected, e.id - 1);
     Cluster& c = fresh.clusters_[e.id];
+    c.parent = e.id;
     c.live = true;
     c.label = e.label;
     c.instance = e.instance;
     ++fresh.live_roots_;
+    expected = e.id + 1;
   }
-  for (uint32_t id = 1; id < s.id_capacity; ++id)
-    if (!fresh.clusters_[id].live) fresh.free_ids_.insert(id);
+  if (s.id_capacity != expected)
+    throw std::invalid_argument("cluster id capacity does not follow the largest live id");
+  fresh.next_id_ = expected;
   *this = std::move(fresh);
 }
 

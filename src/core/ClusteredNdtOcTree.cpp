@@ -116,7 +116,7 @@ size_t ClusteredNdtOcTree::payloadCellCount() const { return internals_->cells.s
 
 void ClusteredNdtOcTree::rebuildIndices() {
   internals_->cells.clear();
-  for (uint32_t id = 1; id < clusters_.idCapacity(); ++id) clusters_.cluster(id).members.clear();
+  clusters_.forEachRoot([](uint32_t, ClusterIndex::Cluster& c) { c.members.clear(); });
   if (!this->root) return;
   for (auto it = this->begin_leafs(), end = this->end_leafs(); it != end; ++it) {
     ClusteredNdtOcTreeNode& node = *it;

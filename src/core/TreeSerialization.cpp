@@ -273,7 +273,7 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
     const uint32_t live = r.get<uint32_t>("cluster ids");
     if (snap.id_capacity < 1 || live >= snap.id_capacity)
       throw MapFormatError("corrupt map header: cluster ids");
-    snap.live.reserve(std::min<uint32_t>(live, 1u << 20));
+    snap.live.reserve(std::min<uint32_t>(live, 1u << 16));  // the data itself bounds the rest
     for (uint32_t i = 0; i < live; ++i) {
       ClusterIndex::Snapshot::Entry e{};
       e.id = r.get<uint32_t>("cluster ids");
