@@ -28,7 +28,8 @@ echo "== Release suite passed after $(( $(date +%s) - start )) s"
 [ "$quick" -eq 1 ] && exit 0
 
 echo "== 2/2 AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCNDT_SANITIZERS=address,undefined \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
+  -DCNDT_SANITIZERS=address,undefined \
   -DCNDT_BUILD_BENCHMARKS=OFF -DCNDT_WARNINGS_AS_ERRORS=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
