@@ -105,8 +105,14 @@ VacatedRun runVacated(const std::function<void(ClusteringSettings&)>& tweak = {}
   return run;
 }
 
+// The default run is shared by the tests that need it.
+const VacatedRun& defaultVacatedRun() {
+  static const VacatedRun run = runVacated();
+  return run;
+}
+
 TEST(VacatedObject, ClusteredNdtOmRemovesAllCellsOccludedIncludedWithinFiveScans) {
-  const VacatedRun run = runVacated();
+  const VacatedRun& run = defaultVacatedRun();
   EXPECT_GT(run.car_cells, 150u);  // a car of a few hundred cells
   ASSERT_GE(run.first_seen, 0) << "traversal 2 never saw the former place";
   ASSERT_LT(static_cast<size_t>(run.first_seen + 5), run.remaining.size());
@@ -119,7 +125,7 @@ TEST(VacatedObject, ClusteredNdtOmRemovesAllCellsOccludedIncludedWithinFiveScans
 }
 
 TEST(VacatedObject, PaperPearsonTestIsSlowerAndLeavesResidue) {
-  const VacatedRun beta = runVacated();
+  const VacatedRun& beta = defaultVacatedRun();
   const VacatedRun pearson = runVacated([](ClusteringSettings& s) {
     s.membership_test = MembershipTest::PearsonPValue;
   });
