@@ -22,7 +22,7 @@ class ScanBlockMap {
   };
   static constexpr uint64_t kKeyMask = (uint64_t{1} << 48) - 1;
 
-  ScanBlockMap() { allocate(1u << 12); }
+  ScanBlockMap() = default;  // allocates on first use: a map that is only read needs none
 
   void newScan() {
     blocks_used_ = 0;
@@ -42,6 +42,7 @@ class ScanBlockMap {
 
   /// The block of `block_key`, value-initialised on first use in this scan.
   Block& block(uint64_t block_key) {
+    if (slots_.empty()) allocate(1u << 12);
     if ((blocks_used_ + 1) * 4 > slots_.size() * 3) grow();
     const uint64_t tagged = (static_cast<uint64_t>(generation_) << 48) | block_key;
     size_t i = indexOf(block_key);
