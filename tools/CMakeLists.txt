@@ -28,12 +28,22 @@ add_executable(cndt
   cndt/commands/ExportCommand.cpp
   cndt/commands/InfoCommand.cpp
   cndt/commands/LabelsCommand.cpp
-  cndt/commands/SimCommand.cpp
 )
 target_include_directories(cndt PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/cndt
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cndt PRIVATE cndt_octomap cndt_octomap_io cndt_octomap_sim CLI11::CLI11)
+target_link_libraries(cndt PRIVATE cndt_octomap cndt_octomap_io CLI11::CLI11)
+# Subcommands of the optional modules (each registers itself): built with
+# their module, so a partial build (CNDT_SKIP_MODULES) still has a cndt.
+foreach(pair sim:SimCommand eval:EvalCommand localization:LocalizeCommand)
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 module)
+  list(GET pair 1 command)
+  if(TARGET cndt_octomap_${module})
+    target_sources(cndt PRIVATE cndt/commands/${command}.cpp)
+    target_link_libraries(cndt PRIVATE cndt_octomap_${module})
+  endif()
+endforeach()
 cndt_set_warnings(cndt)
 # The installed binary finds the libraries installed beside it.
 set_target_properties(cndt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

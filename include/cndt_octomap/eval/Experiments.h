@@ -41,6 +41,9 @@ struct RunSettings {
   unsigned threads = 1;       ///< threads of the map update and the point look-ups
   ScanSelection scans;        ///< of each sequence (both sequences of a lifelong run)
   bool accuracy = true;       ///< dynamic runs: the point-wise SA/DA pass (a second read of every scan)
+  /// Every scan in its own sensor frame (for a sequence without poses.txt);
+  /// false: the poses of the source.
+  bool identity_pose = false;
   LifelongSettings lifelong;
 };
 

@@ -29,18 +29,20 @@
 //                    occupied before the update and are not any more;
 //   arrivals         occupied cells carrying the label of objects that
 //                    arrived (status `arrived`).
-// A departed object's former place is "seen" from the first scan with at
-// least min_rays_seen rays (sensor origin to point) crossing the core of its
-// box (the box scaled by seen_core_scale about its centre): a ray through
-// the core would have hit the object, while one through a corner of the box
-// may pass over a bonnet or under a mirror. The scans needed to remove it
-// count from there.
+// A departed object's former place is "seen" in a scan with at least
+// min_rays_seen rays (sensor origin to point) through one of its former
+// cells (the cells it had before the update): rays that would have hit the
+// object, or given evidence about it, had it stayed. The scans needed to
+// remove it count from the first such scan; how many scans saw it until
+// then tells a glimpse from a look (an object mostly hidden behind another
+// is first seen early, through a gap, and seen again only rarely).
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <octomap/OcTreeKey.h>
 #include <octomap/Pointcloud.h>
 
@@ -53,11 +55,9 @@ struct LifelongSettings {
   /// Cells whose centre lies within an object's box grown by this count as
   /// the object's (m); negative: half a cell diagonal (0.52 m at 0.6 m).
   double box_margin_m = -1.0;
-  /// Rays through the core of a departed object's former box that make its
-  /// place seen (>= 1).
+  /// Rays through a departed object's former cells that make its place
+  /// seen in a scan (>= 1).
   size_t min_rays_seen = 10;
-  /// The core: the box scaled by this about its centre, in (0, 1].
-  double seen_core_scale = 0.5;
   /// A staying object that lost at least this share of its cells counts as
   /// damaged (wrongly removed with the departed one), in (0, 1].
   double damaged_fraction = 0.5;
@@ -72,6 +72,9 @@ struct DepartedObject {
   /// First scan from which none of its cells remain to the end; -1: some remain.
   long removed_scan = -1;
   std::vector<uint32_t> residual;    ///< residual cells after each scan of the update
+  std::vector<uint32_t> rays;        ///< rays through its former cells in each scan
+  /// Scans that saw its place until it was removed (that scan included) or the end.
+  size_t seen_scans = 0;
   /// Scans from first seen to removed, both counted (removed in the scan that
   /// first saw it: 1). 0: removed before its place was seen (or never
   /// mapped); -1: not removed by the end.
@@ -131,6 +134,8 @@ class LifelongEvaluation {
   struct Tracked {
     sim::BoxRecord box;
     std::vector<octomap::OcTreeKey> cells;  // departed/staying: the cells before; arrived: box candidates
+    Eigen::AlignedBox3d bounds;             // departed: the union of its cells' cubes
+    std::vector<Eigen::AlignedBox3d> cubes; // departed: each cell's cube
   };
   LifelongSettings settings_;
   double margin_m_ = 0.0;

@@ -11,6 +11,8 @@
 //   update rules off        share-all (rule 1) | no-ghosts (rule 2) |
 //                           keep-new-occupants (rule 3)
 //   clustering              instance-aware | class-only | no-clustering
+//   sensor model            paper (the reference's clamp -255 and decisive
+//                           test h > p_th; other values kept)
 //   numbers                 eta=X | clamp-min=X | evidence-decay=X | prior=X
 //
 // Modifiers apply on top of a base (the defaults, or what the command line

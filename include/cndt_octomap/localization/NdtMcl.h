@@ -101,7 +101,7 @@ struct NdtMclStepStats {
   size_t scan_points = 0;               ///< points given
   size_t scan_cells = 0;                ///< NDT cells made of them
   size_t particles_scored = 0;          ///< N, or the oversampled set on the first update
-  size_t matched_cells = 0;             ///< scan cells that found a map Gaussian at the estimate's best particle
+  size_t matched_cells = 0;             ///< scan cells that found a map Gaussian, for the heaviest particle
   double effective_sample_size = 0.0;   ///< 1 / sum w^2 after weighting
   bool resampled = false;
   double seconds_scan_cells = 0.0;
