@@ -27,6 +27,7 @@ cndt_add_test(test_cluster_index SOURCES test_cluster_index.cpp LIBS cndt_octoma
 cndt_add_test(test_membership SOURCES test_membership.cpp LIBS cndt_octomap)
 cndt_add_test(test_determinism SOURCES test_determinism.cpp LIBS cndt_octomap cndt_octomap_io)
 cndt_add_test(test_crash_safety SOURCES test_crash_safety.cpp LIBS cndt_octomap)
+cndt_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS cndt_octomap)
 
 # ---- registration with OctoMap's factory, however the library is linked -------
 # read_map names no cndt symbol; the tree type must still be known.
