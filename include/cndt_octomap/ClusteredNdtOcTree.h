@@ -182,6 +182,10 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   ClusteringSettings clustering_;
   unsigned threads_ = 1;
   uint64_t scan_count_ = 0;
+  // Made by create() for OctoMap's factory and not yet read successfully: if
+  // its read fails, AbstractOcTree::read loses the pointer, so the shell
+  // drops OctoMap's 600 KB ray buffer before the error leaves readData.
+  bool factory_shell_ = false;
   ScanUpdateStats last_stats_;
   ClusterIndex clusters_;
   std::unique_ptr<Internals> internals_;

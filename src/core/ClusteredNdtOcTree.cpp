@@ -56,7 +56,9 @@ ClusteredNdtOcTree& ClusteredNdtOcTree::operator=(const ClusteredNdtOcTree& rhs)
 ClusteredNdtOcTree::~ClusteredNdtOcTree() = default;
 
 ClusteredNdtOcTree* ClusteredNdtOcTree::create() const {
-  return new ClusteredNdtOcTree(this->resolution);
+  auto* tree = new ClusteredNdtOcTree(this->resolution);
+  tree->factory_shell_ = true;
+  return tree;
 }
 
 void ClusteredNdtOcTree::setSensorModel(const NdtSensorModel& model) {
@@ -82,7 +84,9 @@ void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& scan,
                                           const octomap::point3d& sensor_origin, double maxrange,
                                           bool lazy_eval, bool discretize) {
   if (mode_ == UpdateMode::OctoMap) {
-    // OctoMap's own update, unchanged: node for node the OcTree map.
+    // OctoMap's own update, unchanged: node for node the OcTree map. (Its
+    // ray buffer is gone only from a factory shell whose read failed.)
+    if (this->keyrays.empty()) this->keyrays.resize(1);
     octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud(
         scan, sensor_origin, maxrange, lazy_eval, discretize);
     last_stats_ = ScanUpdateStats{};

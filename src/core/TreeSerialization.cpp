@@ -236,6 +236,7 @@ bool ClusteredNdtOcTree::write(const std::string& filename) const {
 
 std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
   clear();
+  if (this->keyrays.empty()) this->keyrays.resize(1);  // a failed factory shell read again
   try {
     char magic[sizeof(kMagic)];
     s.read(magic, sizeof(magic));
@@ -342,9 +343,13 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
     for (const auto& e : snap.live)
       if (clusters_.cluster(e.id).members.empty())
         throw MapFormatError("corrupt map data: a cluster without members");
+    factory_shell_ = false;
   } catch (const MapFormatError&) {
     clear();
     s.setstate(std::ios::failbit);
+    // OctoMap's factory cannot free a tree whose read threw; keep what it
+    // leaks small (OcTreeBaseImpl allocates a 100 000-key ray buffer).
+    if (factory_shell_) std::vector<octomap::KeyRay>().swap(this->keyrays);
 #ifdef CNDT_HAS_LSAN
     // Through octomap::AbstractOcTree::read, OctoMap's factory allocated this
     // tree and has no way to release it when readData throws: an (empty)
