@@ -91,8 +91,9 @@ echo "its cells); -1: not removed by the end. ms per scan: map update of travers
 echo
 echo "Maps: $out/MODE-00.ot (traversal 00), $out/MODE-01.ot (updated with 01); cndt info MAP.ot describes one."
 echo "Exports for octovis (ColorOcTree, SemanticKITTI label colours; legend: octovis-config/legend.png):"
-for mode in "${modes[@]}"; do echo "  octovis $out/$mode-01-labels.ot"; done
+for mode in "${modes[@]}"; do echo "  octovis $out/$mode-01-labels.ot 16      # 16: the tree depth to draw"; done
 echo "or, with any colouring:  octovis-config/view.sh $out/c-ndt-om-01.ot --color cluster"
-echo "(Debian 12's octovis package opens the file but may draw an empty view: see octovis-config/README.md.)"
+echo "Debian 12's octovis package draws a black view (a libQGLViewer mismatch); octovis-config/setup-octovis.sh"
+echo "makes build-octovis/octovis, which draws: PATH=\$PWD/build-octovis:\$PATH octovis-config/view.sh MAP.ot"
 echo
 echo "demo: done in $(( $(date +%s) - start )) s after the build"
