@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "FlatKeyMap.h"
 
@@ -168,11 +169,22 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
     grid.points_skipped += p.skipped;
   }
 
+  // Cells in Morton order (the order every later step walks): sort the
+  // codes with their indices, then build each cell in its final slot, so no
+  // cell (mean, scatter, labels) is ever moved. Keys are unique, so the
+  // order is fully determined.
+  const size_t blocks = (acc.size() + 1023) / 1024;
+  std::vector<std::pair<uint64_t, uint32_t>> order(acc.size());
+  parallel(blocks, [&](size_t block) {
+    for (size_t c = block * 1024; c < std::min(acc.size(), (block + 1) * 1024); ++c)
+      order[c] = {mortonCode(acc[c].key), static_cast<uint32_t>(c)};
+  });
+  std::sort(order.begin(), order.end());
   grid.cells.resize(acc.size());
-  parallel((acc.size() + 1023) / 1024, [&](size_t block) {
-    for (size_t c = block * 1024; c < std::min(acc.size(), (block + 1) * 1024); ++c) {
-      Accumulator& a = acc[c];
-      LocalNdtCell& cell = grid.cells[c];
+  parallel(blocks, [&](size_t block) {
+    for (size_t rank = block * 1024; rank < std::min(acc.size(), (block + 1) * 1024); ++rank) {
+      Accumulator& a = acc[order[rank].second];
+      LocalNdtCell& cell = grid.cells[rank];
       cell.key = a.key;
       cell.count = a.count;
       const double n = a.count;
@@ -190,10 +202,6 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
       cell.labels = std::move(a.labels);
     }
   });
-  std::sort(grid.cells.begin(), grid.cells.end(),
-            [](const LocalNdtCell& a, const LocalNdtCell& b) {
-              return mortonCode(a.key) < mortonCode(b.key);
-            });
   return grid;
 }
 
