@@ -38,6 +38,12 @@ struct NdtMoments {
 /// lambda_max / eigenvalue_ratio (thin Gaussians of planes stay invertible).
 /// Returns false (and leaves `inverse` alone) when the covariance is
 /// degenerate: fewer than 2 points, non-finite, or lambda_max ~ 0.
+/// Raises the eigenvalues of a symmetric covariance to at least
+/// lambda_max / eigenvalue_ratio (a plane's flat Gaussian stays invertible).
+/// Returns false, leaving `covariance` alone, when it is degenerate:
+/// non-finite or lambda_max <= 1e-9 m^2 (coincident points). NDT-MCL uses it
+/// on map and scan cells, as the map does before inverting.
+bool regularizeCovariance(Eigen::Matrix3d& covariance, double eigenvalue_ratio);
 bool regularizedInverseCovariance(const Eigen::Matrix3d& covariance, double eigenvalue_ratio,
                                   Eigen::Matrix3d& inverse);
 

@@ -58,20 +58,49 @@ void NdtMoments::merge(double n2, const Eigen::Vector3d& mean2, const Eigen::Mat
   scatter = packSymmetric(merged_S);
 }
 
-bool regularizedInverseCovariance(const Eigen::Matrix3d& covariance, double eigenvalue_ratio,
-                                  Eigen::Matrix3d& inverse) {
+namespace {
+
+// The eigen-decomposition of a covariance with its eigenvalues raised to at
+// least lambda_max / eigenvalue_ratio; false when it is not finite or all its
+// points coincide. `raised`: whether any eigenvalue was below the floor.
+bool flooredEigen(const Eigen::Matrix3d& covariance, double eigenvalue_ratio, Eigen::Vector3d& eval,
+                  Eigen::Matrix3d& vectors, bool& raised) {
   if (!covariance.allFinite()) return false;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
   solver.computeDirect(covariance);
-  Eigen::Vector3d eval = solver.eigenvalues();  // ascending
+  eval = solver.eigenvalues();  // ascending
   const double lambda_max = eval(2);
   // A Gaussian of (nearly) coincident points says nothing about a ray.
   if (!(lambda_max > 1e-9)) return false;
   const double floor = lambda_max / eigenvalue_ratio;
+  raised = eval(0) < floor;
   for (int i = 0; i < 3; ++i) eval(i) = std::max(eval(i), floor);
-  const Eigen::Matrix3d& V = solver.eigenvectors();
+  vectors = solver.eigenvectors();
+  return true;
+}
+
+}  // namespace
+
+bool regularizedInverseCovariance(const Eigen::Matrix3d& covariance, double eigenvalue_ratio,
+                                  Eigen::Matrix3d& inverse) {
+  Eigen::Vector3d eval;
+  Eigen::Matrix3d V;
+  bool raised = false;
+  if (!flooredEigen(covariance, eigenvalue_ratio, eval, V, raised)) return false;
   inverse = V * eval.cwiseInverse().asDiagonal() * V.transpose();
   return inverse.allFinite();
+}
+
+bool regularizeCovariance(Eigen::Matrix3d& covariance, double eigenvalue_ratio) {
+  Eigen::Vector3d eval;
+  Eigen::Matrix3d V;
+  bool raised = false;
+  if (!flooredEigen(covariance, eigenvalue_ratio, eval, V, raised)) return false;
+  if (!raised) return true;  // nothing to raise
+  const Eigen::Matrix3d regularized = V * eval.asDiagonal() * V.transpose();
+  if (!regularized.allFinite()) return false;
+  covariance = 0.5 * (regularized + regularized.transpose());
+  return true;
 }
 
 double maxLikelihoodPointOnRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -3,7 +3,6 @@
 # writes to it; TBB (for the per-particle work) stays private.
 cndt_add_module(localization
   Ate.cpp
-  Gaussian.cpp
   MapGaussianGrid.cpp
   NdtMcl.cpp
   Odometry.cpp
