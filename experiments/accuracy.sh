@@ -11,16 +11,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 VARIANTS=${DENSITY_VARIANTS:-octomap,ndt-om,c-ndt-om}
 
-if [ $# -gt 0 ]; then
-  groups=(real)
-  run_dynamic real "$VARIANTS" "$@"
-else
-  groups=(high-dynamic low-dynamic)
-  for preset in "${groups[@]}"; do
-    mapfile -t inputs < <(for d in $(datasets "$preset"); do echo "$d/sequences/00"; done)
-    run_dynamic "$preset" "$VARIANTS" "${inputs[@]}"
-  done
-fi
+run_dynamic_groups "$VARIANTS" "$@"
 
 section="$RESULTS/section-accuracy.md"
 IFS=, read -ra variants <<<"$VARIANTS"

@@ -206,3 +206,21 @@ fmt_metric() {
     awk -v m="$m" -v s="$s" -v d="$digits" 'BEGIN { printf "%.*f ± %.*f", d, m, d, s }'
   fi
 }
+
+# run_dynamic_groups VARIANTS [SEQUENCE...]: `cndt eval dynamic` on the
+# sequences given (group "real"), or else on the simulated high-dynamic and
+# low-dynamic scenes, one per seed. Sets `groups` to the groups it ran.
+run_dynamic_groups() {
+  local variants=$1 preset
+  shift
+  if [ $# -gt 0 ]; then
+    groups=(real)
+    run_dynamic real "$variants" "$@"
+  else
+    groups=(high-dynamic low-dynamic)
+    for preset in "${groups[@]}"; do
+      mapfile -t inputs < <(for d in $(datasets "$preset"); do echo "$d/sequences/00"; done)
+      run_dynamic "$preset" "$variants" "${inputs[@]}"
+    done
+  fi
+}
