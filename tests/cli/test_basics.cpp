@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -96,6 +97,28 @@ TEST(CliBasics, LabelsPrintsTheBuiltInTable) {
   EXPECT_NE(r.out.find("252\tmoving-car\tmoving\t100\t150\t245"), std::string::npos) << r.out;
   const RunResult md = runCndt({"labels", "--format", "markdown"});
   EXPECT_NE(md.out.find("| 10 | car | movable | 100, 150, 245 | `#6496f5` |"), std::string::npos) << md.out;
+}
+
+// `cndt sim --rolling-shutter` reaches the LiDAR model: the scenario
+// says so, and the scans differ from snapshots of the same scene.
+TEST(CliBasics, SimRollingShutterIsPassedToTheLidar) {
+  if (runCndt({"--help"}).out.find("sim ") == std::string::npos) GTEST_SKIP() << "built without the sim module";
+  const RunResult help = runCndt({"sim", "--help"});
+  EXPECT_NE(help.out.find("--rolling-shutter"), std::string::npos) << help.out;
+  TempDir dir;
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  ASSERT_EQ(runCndt({"sim", "--preset", "tiny", "--scans", "3", "-q", "-o", dir.file("snap")}).exit_code, 0);
+  const RunResult r = runCndt({"sim", "--preset", "tiny", "--scans", "3", "-q", "--rolling-shutter", "-o", dir.file("rs")});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(slurp(dir.file("rs/scenario.txt")).find("rolling shutter on"), std::string::npos);
+  EXPECT_NE(slurp(dir.file("snap/scenario.txt")).find("rolling shutter off"), std::string::npos);
+  const std::string scan = "/sequences/00/velodyne/000002.bin";
+  EXPECT_NE(slurp(dir.file("rs") + scan), slurp(dir.file("snap") + scan));
 }
 
 }  // namespace

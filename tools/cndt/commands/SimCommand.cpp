@@ -25,6 +25,7 @@ struct SimArguments {
   std::string out;
   uint64_t seed = 1;
   size_t scans = 0;
+  bool rolling_shutter = false;
   bool quiet = false;
 };
 
@@ -42,6 +43,7 @@ int runSim(const SimArguments& a) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  scenario.lidar.rolling_shutter = a.rolling_shutter;
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec) throw FileError(a.out, "cannot create the output folder (" + ec.message() + ")");
@@ -84,6 +86,10 @@ CommandRunner setupSim(CLI::App& app) {
   app.add_option("--scans", a->scans,
                  "Scans per traversal (0: the preset's default); the route grows or shrinks to fit")
       ->capture_default_str();
+  app.add_flag("--rolling-shutter", a->rolling_shutter,
+               "Motion within the 0.1 s sweep, as a spinning LiDAR sees it: each column is fired "
+               "from the sensor pose at its own time and left uncorrected, moving objects are "
+               "re-placed 20 times per sweep (default off: every sweep is a snapshot)");
   app.add_flag("-q,--quiet", a->quiet, "No progress output");
   app.footer(
       "Writes velodyne/*.bin, labels/*.label (class | instance << 16), poses.txt, calib.txt and "
