@@ -57,23 +57,27 @@ uint32_t NdtCellPool::allocate() {
       }
     }
     ++s.in_use;
+#ifdef CNDT_POOL_ASAN
+    // Under the lock: a payload (116 bytes) shares an 8-byte shadow granule
+    // with its neighbour, and two threads changing one shadow byte at once
+    // leave it wrong (AddressSanitizer then reports a valid access).
+    ASAN_UNPOISON_MEMORY_REGION(&at(handle), sizeof(NdtCell));
+#endif
   }
   NdtCell* cell = &at(handle);
-#ifdef CNDT_POOL_ASAN
-  ASAN_UNPOISON_MEMORY_REGION(cell, sizeof(NdtCell));
-#endif
   *cell = NdtCell{};
   return handle;
 }
 
 void NdtCellPool::release(uint32_t handle) {
   if (handle == 0) return;
-#ifdef CNDT_POOL_ASAN
-  // A released payload must not be touched again: AddressSanitizer reports it.
-  ASAN_POISON_MEMORY_REGION(&at(handle), sizeof(NdtCell));
-#endif
   PoolState& s = state();
   std::lock_guard<std::mutex> lock(s.mutex);
+#ifdef CNDT_POOL_ASAN
+  // A released payload must not be touched again: AddressSanitizer reports it.
+  // (Under the lock, as in allocate.)
+  ASAN_POISON_MEMORY_REGION(&at(handle), sizeof(NdtCell));
+#endif
   s.free_handles.push_back(handle);
   --s.in_use;
 }
