@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "FileBytes.h"
 #include "TempDir.h"
 #include "cndt_octomap/AtomicFile.h"
 #include "cndt_octomap/Errors.h"
@@ -11,12 +12,7 @@
 namespace cndt {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::readFile;
 
 size_t filesIn(const std::filesystem::path& dir) {
   return static_cast<size_t>(std::distance(std::filesystem::directory_iterator(dir),
@@ -27,9 +23,9 @@ TEST(AtomicFile, WritesAndReplaces) {
   test::TempDir dir;
   const auto path = dir.file("a.txt");
   writeFileAtomically(path, [](std::ostream& os) { os << "first"; });
-  EXPECT_EQ(slurp(path), "first");
+  EXPECT_EQ(readFile(path), "first");
   writeFileAtomically(path, [](std::ostream& os) { os << "second"; });
-  EXPECT_EQ(slurp(path), "second");
+  EXPECT_EQ(readFile(path), "second");
   EXPECT_EQ(filesIn(dir.path()), 1u);  // no temporary left behind
 }
 
@@ -43,7 +39,7 @@ TEST(AtomicFile, FailedWriterLeavesOldFileAndNoTemporary) {
                                      throw std::runtime_error("interrupted");
                                    }),
                std::runtime_error);
-  EXPECT_EQ(slurp(path), "good map");
+  EXPECT_EQ(readFile(path), "good map");
   EXPECT_EQ(filesIn(dir.path()), 1u);
 }
 

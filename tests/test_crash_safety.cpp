@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "FileBytes.h"
 #include "SceneRunner.h"
 #include "TempDir.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
@@ -20,12 +21,7 @@
 namespace cndt {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::readFile;
 
 ClusteredNdtOcTree mapOf(double x_end, double res) {
   test::Scene scene;
@@ -41,7 +37,7 @@ TEST(CrashSafety, AWriterKilledMidWayLeavesTheOldOrTheNewMapIntact) {
   const std::string path = dir.file("map.ot");
   const ClusteredNdtOcTree old_map = mapOf(0, 0.4);
   ASSERT_TRUE(old_map.write(path));
-  const std::string old_bytes = slurp(path);
+  const std::string old_bytes = readFile(path);
   // A bigger map, whose writing takes long enough to be interrupted.
   const ClusteredNdtOcTree new_map = mapOf(30, 0.2);
   std::ostringstream expected;
@@ -62,7 +58,7 @@ TEST(CrashSafety, AWriterKilledMidWayLeavesTheOldOrTheNewMapIntact) {
     int status = 0;
     waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status));
-    const std::string bytes = slurp(path);
+    const std::string bytes = readFile(path);
     ASSERT_TRUE(bytes == old_bytes || bytes == new_bytes) << "round " << round << ": a partial map";
     killed_mid_write += bytes == old_bytes;
     const ClusteredNdtOcTree loaded(path);  // loads, whichever it is

@@ -19,24 +19,20 @@
 #include <memory>
 #include <sstream>
 
+#include "FileBytes.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/Errors.h"
 
 namespace cndt {
 namespace {
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::readFile;
 
 TEST(FuzzRegressions, EveryOtFindingLoadsOrFailsWithTheTypedError) {
   const std::filesystem::path dir = std::filesystem::path(CNDT_SOURCE_DIR) / "tests/corpus/fuzz_ot";
   size_t inputs = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string bytes = slurp(entry.path());
+    const std::string bytes = readFile(entry.path());
     SCOPED_TRACE(entry.path().filename().string());
     ++inputs;
     try {

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "FileBytes.h"
 #include "SyntheticScene.h"
 #include "TempDir.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
@@ -19,17 +20,8 @@
 namespace cndt {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void spit(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
-}
+using test::readFile;
+using test::writeFile;
 
 // A labelled NDT-OM map of the real scan with the moving car, at an odd
 // resolution and non-default settings, so a lossy round trip would show.
@@ -82,7 +74,7 @@ TEST(TreeIo, RoundTripThroughTheFileConstructorIsExact) {
   }
   // Writing the loaded map gives the same bytes.
   ASSERT_TRUE(loaded.write(dir.file("again.ot")));
-  EXPECT_EQ(slurp(path), slurp(dir.file("again.ot")));
+  EXPECT_EQ(readFile(path), readFile(dir.file("again.ot")));
 }
 
 TEST(TreeIo, AbstractOcTreeReadReturnsAClusteredNdtOcTree) {
@@ -113,13 +105,13 @@ TEST(TreeIo, EveryTruncationIsAClearError) {
   const ClusteredNdtOcTree tree = labelledMap();
   const std::string path = dir.file("map.ot");
   tree.write(path);
-  const std::string bytes = slurp(path);
+  const std::string bytes = readFile(path);
   const std::string cut = dir.file("cut.ot");
   std::mt19937 rng(2);
   std::vector<size_t> lengths = {0, 1, 10, 40, bytes.size() - 1, bytes.size() - 4, bytes.size() - 9};
   for (int i = 0; i < 40; ++i) lengths.push_back(std::uniform_int_distribution<size_t>(0, bytes.size() - 1)(rng));
   for (size_t len : lengths) {
-    spit(cut, bytes.substr(0, len));
+    writeFile(cut, bytes.substr(0, len));
     try {
       ClusteredNdtOcTree t(cut);
       ADD_FAILURE() << "a map cut at " << len << " of " << bytes.size() << " bytes loaded";
@@ -134,7 +126,7 @@ TEST(TreeIo, CorruptBytesAreDetected) {
   const ClusteredNdtOcTree tree = labelledMap();
   const std::string path = dir.file("map.ot");
   tree.write(path);
-  const std::string bytes = slurp(path);
+  const std::string bytes = readFile(path);
   const size_t data_start = bytes.find("data\n") + 5;
   std::mt19937 rng(9);
   const std::string bad = dir.file("bad.ot");
@@ -142,7 +134,7 @@ TEST(TreeIo, CorruptBytesAreDetected) {
     std::string flipped = bytes;
     const size_t at = std::uniform_int_distribution<size_t>(data_start, bytes.size() - 1)(rng);
     flipped[at] = static_cast<char>(flipped[at] ^ (1 << (i % 8)));
-    spit(bad, flipped);
+    writeFile(bad, flipped);
     EXPECT_THROW(ClusteredNdtOcTree t(bad), MapFormatError) << "byte " << at;
     std::istringstream in(flipped);
     EXPECT_THROW(delete octomap::AbstractOcTree::read(in), MapFormatError) << "byte " << at;
@@ -166,7 +158,7 @@ TEST(TreeIo, AnotherTreeTypeIsNamedInTheError) {
       EXPECT_NE(std::string(e.what()).find(type), std::string::npos) << e.what();
     }
   }
-  spit(dir.file("text.ot"), "hello\nworld\n");
+  writeFile(dir.file("text.ot"), "hello\nworld\n");
   EXPECT_THROW(ClusteredNdtOcTree t(dir.file("text.ot")), MapFormatError);
   EXPECT_THROW(ClusteredNdtOcTree t(dir.file("missing.ot")), FileError);
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "FileBytes.h"
 #include "TempDir.h"
 
 extern char** environ;
@@ -27,16 +28,6 @@ struct RunResult {
   std::string out;
   std::string err;
 };
-
-inline std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-inline void writeFile(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
 
 /// Runs `exe` with `args`, waits, and returns its exit code and output.
 inline RunResult runProgram(const std::string& exe, const std::vector<std::string>& args) {

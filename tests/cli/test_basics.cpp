@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -106,19 +105,13 @@ TEST(CliBasics, SimRollingShutterIsPassedToTheLidar) {
   const RunResult help = runCndt({"sim", "--help"});
   EXPECT_NE(help.out.find("--rolling-shutter"), std::string::npos) << help.out;
   TempDir dir;
-  auto slurp = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   ASSERT_EQ(runCndt({"sim", "--preset", "tiny", "--scans", "3", "-q", "-o", dir.file("snap")}).exit_code, 0);
   const RunResult r = runCndt({"sim", "--preset", "tiny", "--scans", "3", "-q", "--rolling-shutter", "-o", dir.file("rs")});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
-  EXPECT_NE(slurp(dir.file("rs/scenario.txt")).find("rolling shutter on"), std::string::npos);
-  EXPECT_NE(slurp(dir.file("snap/scenario.txt")).find("rolling shutter off"), std::string::npos);
+  EXPECT_NE(readFile(dir.file("rs/scenario.txt")).find("rolling shutter on"), std::string::npos);
+  EXPECT_NE(readFile(dir.file("snap/scenario.txt")).find("rolling shutter off"), std::string::npos);
   const std::string scan = "/sequences/00/velodyne/000002.bin";
-  EXPECT_NE(slurp(dir.file("rs") + scan), slurp(dir.file("snap") + scan));
+  EXPECT_NE(readFile(dir.file("rs") + scan), readFile(dir.file("snap") + scan));
 }
 
 }  // namespace

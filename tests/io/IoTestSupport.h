@@ -8,25 +8,15 @@
 #include <fstream>
 #include <string>
 
+#include "FileBytes.h"
 #include "cndt_octomap/Errors.h"
 
 namespace cndt::test {
 
-inline void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  ASSERT_TRUE(out.good()) << path;
-}
-
-inline std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 /// Copies `from` to `to` keeping only its first `bytes` bytes (all if npos).
 inline void copyPrefix(const std::string& from, const std::string& to, size_t bytes = std::string::npos) {
-  const std::string all = readBytes(from);
-  writeBytes(to, all.substr(0, std::min(bytes, all.size())));
+  const std::string all = readFile(from);
+  writeFile(to, all.substr(0, std::min(bytes, all.size())));
 }
 
 template <typename T>

@@ -45,7 +45,7 @@ TEST(KittiBin, SizeNotMultipleOf16IsAnError) {
 TEST(KittiBin, EmptyFileHasNoPoints) {
   test::TempDir dir;
   const auto path = dir.file("000000.bin");
-  test::writeBytes(path, "");
+  test::writeFile(path, "");
   EXPECT_TRUE(throwsInputError([&] { readKittiBin(path); }, path, "contains no points"));
 }
 
@@ -97,7 +97,7 @@ TEST(KittiLabels, WriterRoundTripsExactly) {
 TEST(KittiPoses, ReadsRowMajor3x4WithTrailingBlankLine) {
   test::TempDir dir;
   const auto path = dir.file("poses.txt");
-  test::writeBytes(path,
+  test::writeFile(path,
                    "1 0 0 0.5 0 1 0 -2 0 0 1 3e-1\n"
                    "0 -1 0 10 1 0 0 20 0 0 1 30\n"
                    "\n");
@@ -114,30 +114,30 @@ TEST(KittiPoses, ReadsRowMajor3x4WithTrailingBlankLine) {
 TEST(KittiPoses, LineWithElevenNumbersNamesItsLine) {
   test::TempDir dir;
   const auto path = dir.file("poses.txt");
-  test::writeBytes(path, "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n");
+  test::writeFile(path, "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiPoses(path); }, path, "line 2: holds 11 values, expected 12"));
 }
 
 TEST(KittiPoses, NonNumberAndNonFiniteValuesAreErrors) {
   test::TempDir dir;
   const auto path = dir.file("poses.txt");
-  test::writeBytes(path, "1 0 0 0 0 1 0 0 0 0 1 x\n");
+  test::writeFile(path, "1 0 0 0 0 1 0 0 0 0 1 x\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiPoses(path); }, path, "line 1: value \"x\" is not a number"));
-  test::writeBytes(path, "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 nan 0 1 0 0 0 0 1 0\n");
+  test::writeFile(path, "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 nan 0 1 0 0 0 0 1 0\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiPoses(path); }, path, "line 2: value \"nan\" is not finite"));
 }
 
 TEST(KittiPoses, BlankLineBetweenPosesIsAnError) {
   test::TempDir dir;
   const auto path = dir.file("poses.txt");
-  test::writeBytes(path, "1 0 0 0 0 1 0 0 0 0 1 0\n\n1 0 0 0 0 1 0 0 0 0 1 0\n");
+  test::writeFile(path, "1 0 0 0 0 1 0 0 0 0 1 0\n\n1 0 0 0 0 1 0 0 0 0 1 0\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiPoses(path); }, path, "line 2: blank line"));
 }
 
 TEST(KittiPoses, EmptyFileIsAnError) {
   test::TempDir dir;
   const auto path = dir.file("poses.txt");
-  test::writeBytes(path, "\n");
+  test::writeFile(path, "\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiPoses(path); }, path, "contains no poses"));
 }
 
@@ -178,7 +178,7 @@ const char* const kCalib =
 TEST(KittiCalib, ReadsTrAndProjectionsIgnoringOtherEntries) {
   test::TempDir dir;
   const auto path = dir.file("calib.txt");
-  test::writeBytes(path, kCalib);
+  test::writeFile(path, kCalib);
   const auto calib = readKittiCalib(path);
   ASSERT_EQ(calib.P.size(), 2u);
   EXPECT_EQ(calib.P[0](0, 0), 718.856);
@@ -191,7 +191,7 @@ TEST(KittiCalib, ReadsTrAndProjectionsIgnoringOtherEntries) {
 TEST(KittiCalib, AcceptsTrVeloToCam) {
   test::TempDir dir;
   const auto path = dir.file("calib.txt");
-  test::writeBytes(path, "Tr_velo_to_cam: 0 -1 0 0.1 0 0 -1 0.2 1 0 0 0.3\n");
+  test::writeFile(path, "Tr_velo_to_cam: 0 -1 0 0.1 0 0 -1 0.2 1 0 0 0.3\n");
   const auto calib = readKittiCalib(path);
   EXPECT_EQ(calib.Tr(0, 1), -1.0);
   EXPECT_EQ(calib.Tr(2, 3), 0.3);
@@ -201,20 +201,20 @@ TEST(KittiCalib, AcceptsTrVeloToCam) {
 TEST(KittiCalib, MissingTrIsAnError) {
   test::TempDir dir;
   const auto path = dir.file("calib.txt");
-  test::writeBytes(path, "P0: 1 0 0 0 0 1 0 0 0 0 1 0\n");
+  test::writeFile(path, "P0: 1 0 0 0 0 1 0 0 0 0 1 0\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiCalib(path); }, path, "has no \"Tr:\""));
 }
 
 TEST(KittiCalib, MalformedLinesNameTheirLine) {
   test::TempDir dir;
   const auto path = dir.file("calib.txt");
-  test::writeBytes(path, "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nTr: 1 0 0 0 0 1 0 0 0 0 1\n");
+  test::writeFile(path, "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nTr: 1 0 0 0 0 1 0 0 0 0 1\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiCalib(path); }, path, "line 2: Tr holds 11 values"));
-  test::writeBytes(path, "this is not a calibration\n");
+  test::writeFile(path, "this is not a calibration\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiCalib(path); }, path, "line 1: expected \"NAME: numbers\""));
-  test::writeBytes(path, "R0_rect: 1 0 zero\n");
+  test::writeFile(path, "R0_rect: 1 0 zero\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiCalib(path); }, path, "line 1: value \"zero\" is not a number"));
-  test::writeBytes(path, "Tr: 0 0 0 0 0 0 0 0 0 0 0 0\n");
+  test::writeFile(path, "Tr: 0 0 0 0 0 0 0 0 0 0 0 0\n");
   EXPECT_TRUE(throwsInputError([&] { readKittiCalib(path); }, path, "not invertible"));
 }
 

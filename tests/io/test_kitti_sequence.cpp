@@ -172,7 +172,7 @@ TEST(KittiSequence, NonFinitePointsAreSkippedAndCountedWithTheirLabels) {
 
 TEST(KittiSequence, EmptyScan) {
   SequenceDir seq;
-  test::writeBytes(seq.bin(0), "");
+  test::writeFile(seq.bin(0), "");
   KittiSequence source(seq.root(), identityPoses());
   EXPECT_TRUE(throwsInputError([&] { source.read(0); }, "000000.bin", "contains no points"));
 }
@@ -189,7 +189,7 @@ TEST(KittiSequence, MalformedCalib) {
   SequenceDir seq;
   writeKittiBin(seq.bin(0), {{1, 2, 3, 0}});
   writeKittiPoses(seq.poses(), {Eigen::Matrix4d::Identity()});
-  test::writeBytes(seq.calib(), "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nTr: 1 0 0 0 0 1 0 0 0 0\n");
+  test::writeFile(seq.calib(), "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nTr: 1 0 0 0 0 1 0 0 0 0\n");
   EXPECT_TRUE(throwsInputError([&] { KittiSequence s(seq.root()); }, "calib.txt", "line 2: Tr holds 10 values"));
 }
 

@@ -36,7 +36,7 @@ void expectNear(const octomap::point3d& a, const octomap::point3d& b) {
 TEST(Log2GraphSource, ReadsNodesAndPointsAsOctomapPoses) {
   test::TempDir dir;
   const auto path = dir.file("scans.log");
-  test::writeBytes(path, kLog);
+  test::writeFile(path, kLog);
   Log2GraphSource source(path);
   ASSERT_EQ(source.size(), 2u);
 
@@ -59,7 +59,7 @@ TEST(Log2GraphSource, ReadsNodesAndPointsAsOctomapPoses) {
 
 TEST(Log2GraphSource, IdentityPosesKeepSensorFramePoints) {
   test::TempDir dir;
-  test::writeBytes(dir.file("a.log"), kLog);
+  test::writeFile(dir.file("a.log"), kLog);
   SourceOptions o;
   o.pose = SourceOptions::Pose::Identity;
   const Scan scan = Log2GraphSource(dir.file("a.log"), o).read(0);
@@ -79,7 +79,7 @@ TEST(Log2GraphSource, RealSphericalScanAsLogMatchesTheGraph) {
     log += line;
   }
   test::TempDir dir;
-  test::writeBytes(dir.file("sphere.txt"), log);
+  test::writeFile(dir.file("sphere.txt"), log);
   const auto source = openScanSource(dir.file("sphere.txt"));  // .txt, but its first line is NODE
   ASSERT_NE(dynamic_cast<Log2GraphSource*>(source.get()), nullptr);
   const Scan from_log = source->read(0);
@@ -91,34 +91,34 @@ TEST(Log2GraphSource, RealSphericalScanAsLogMatchesTheGraph) {
 TEST(Log2GraphSource, MalformedPointLineNamesItsLine) {
   test::TempDir dir;
   const auto path = dir.file("bad.log");
-  test::writeBytes(path, "NODE 0 0 0 0 0 0\n1 2 3\n4 5\n");
+  test::writeFile(path, "NODE 0 0 0 0 0 0\n1 2 3\n4 5\n");
   EXPECT_TRUE(throwsInputError([&] { Log2GraphSource s(path); }, path, "line 3: expected a point"));
-  test::writeBytes(path, "NODE 0 0 0 0 0 0\n1 2 3\n# fine\n4 five 6\n");
+  test::writeFile(path, "NODE 0 0 0 0 0 0\n1 2 3\n# fine\n4 five 6\n");
   EXPECT_TRUE(throwsInputError([&] { Log2GraphSource s(path); }, path, "line 4: value \"five\" is not a number"));
 }
 
 TEST(Log2GraphSource, MalformedNodeLine) {
   test::TempDir dir;
   const auto path = dir.file("bad.log");
-  test::writeBytes(path, "NODE 0 0 0 0 0 0\n1 2 3\nNODE 1 2 3 0 0\n");
+  test::writeFile(path, "NODE 0 0 0 0 0 0\n1 2 3\nNODE 1 2 3 0 0\n");
   EXPECT_TRUE(throwsInputError([&] { Log2GraphSource s(path); }, path, "line 3: NODE expects x y z roll pitch yaw"));
-  test::writeBytes(path, "NODE 0 0 inf 0 0 0\n1 2 3\n");
+  test::writeFile(path, "NODE 0 0 inf 0 0 0\n1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { Log2GraphSource s(path); }, path, "line 1: NODE value \"inf\""));
 }
 
 TEST(Log2GraphSource, PointBeforeFirstNodeAndNoNodes) {
   test::TempDir dir;
   const auto path = dir.file("bad.log");
-  test::writeBytes(path, "# header\n1 2 3\nNODE 0 0 0 0 0 0\n");
+  test::writeFile(path, "# header\n1 2 3\nNODE 0 0 0 0 0 0\n");
   EXPECT_TRUE(throwsInputError([&] { Log2GraphSource s(path); }, path, "line 2: a point before the first NODE"));
-  test::writeBytes(path, "# only comments\n\n");
+  test::writeFile(path, "# only comments\n\n");
   EXPECT_TRUE(throwsInputError([&] { Log2GraphSource s(path); }, path, "contains no NODE line"));
 }
 
 TEST(Log2GraphSource, NodeWithoutPoints) {
   test::TempDir dir;
   const auto path = dir.file("a.log");
-  test::writeBytes(path, "NODE 0 0 0 0 0 0\nNODE 1 0 0 0 0 0\n1 2 3\n");
+  test::writeFile(path, "NODE 0 0 0 0 0 0\nNODE 1 0 0 0 0 0\n1 2 3\n");
   Log2GraphSource source(path);
   ASSERT_EQ(source.size(), 2u);
   EXPECT_TRUE(throwsInputError([&] { source.read(0); }, path, "scan 0 (NODE at line 1) contains no points"));
@@ -127,8 +127,8 @@ TEST(Log2GraphSource, NodeWithoutPoints) {
 
 TEST(Log2GraphSource, Detection) {
   test::TempDir dir;
-  test::writeBytes(dir.file("a.log"), "# c\n\nNODE 0 0 0 0 0 0\n1 2 3\n");
-  test::writeBytes(dir.file("b.log"), "1 2 3\n");
+  test::writeFile(dir.file("a.log"), "# c\n\nNODE 0 0 0 0 0 0\n1 2 3\n");
+  test::writeFile(dir.file("b.log"), "1 2 3\n");
   EXPECT_TRUE(looksLikeLog2Graph(dir.file("a.log")));
   EXPECT_FALSE(looksLikeLog2Graph(dir.file("b.log")));
   EXPECT_FALSE(looksLikeLog2Graph(dir.file("missing.log")));

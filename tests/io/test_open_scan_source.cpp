@@ -39,10 +39,10 @@ TEST(OpenScanSource, DetectsEachKindOfRealLog) {
 
 TEST(OpenScanSource, DetectsTextKindsByContent) {
   test::TempDir dir;
-  test::writeBytes(dir.file("points.txt"), "1 2 3\n");
-  test::writeBytes(dir.file("log.txt"), "# log\nNODE 0 0 0 0 0 0\n1 2 3\n");
-  test::writeBytes(dir.file("log.anything"), "NODE 0 0 0 0 0 0\n1 2 3\n");
-  test::writeBytes(dir.file("POINTS.XYZ"), "1 2 3\n");
+  test::writeFile(dir.file("points.txt"), "1 2 3\n");
+  test::writeFile(dir.file("log.txt"), "# log\nNODE 0 0 0 0 0 0\n1 2 3\n");
+  test::writeFile(dir.file("log.anything"), "NODE 0 0 0 0 0 0\n1 2 3\n");
+  test::writeFile(dir.file("POINTS.XYZ"), "1 2 3\n");
   EXPECT_TRUE(opensAs<XyzSource>(dir.file("points.txt")));
   EXPECT_TRUE(opensAs<Log2GraphSource>(dir.file("log.txt")));
   EXPECT_TRUE(opensAs<Log2GraphSource>(dir.file("log.anything")));
@@ -66,7 +66,7 @@ TEST(OpenScanSource, MissingPathListsAcceptedKinds) {
 
 TEST(OpenScanSource, UnknownKindsListAcceptedKinds) {
   test::TempDir dir;
-  test::writeBytes(dir.file("scan.las"), "1 2 3\n");
+  test::writeFile(dir.file("scan.las"), "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { openScanSource(dir.file("scan.las")); }, "scan.las",
                                "unknown kind of scan log; accepted:"));
   fs::create_directory(dir.path() / "empty");
@@ -83,7 +83,7 @@ TEST(OpenScanSource, UnreadableFile) {
   if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
   test::TempDir dir;
   const auto path = dir.file("scan.dat");
-  test::writeBytes(path, "1 2 3\n");
+  test::writeFile(path, "1 2 3\n");
   fs::permissions(path, fs::perms::none);
   EXPECT_TRUE(throwsInputError([&] { openScanSource(path); }, path, "cannot be opened for reading"));
   EXPECT_TRUE(throwsInputError([&] { openScanSource(path); }, path, "; accepted: a SemanticKITTI"));

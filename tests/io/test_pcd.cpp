@@ -69,8 +69,8 @@ TEST(PcdSource, DynamicMapLayoutWithLabelsAndViewpoint) {
   fs::create_directory(dir.path() / "pcd");
   const std::string labelled = header("x y z label", "4 4 4 4", "F F F U", 3, "ascii", kViewpoint) +
                                "1 2 3 40\nnan nan nan 0\n4.5 -5 6 " + std::to_string(kMovingCar) + "\n";
-  test::writeBytes((dir.path() / "pcd" / "000001.pcd").string(), labelled);
-  test::writeBytes((dir.path() / "pcd" / "000000.pcd").string(), labelled);
+  test::writeFile((dir.path() / "pcd" / "000001.pcd").string(), labelled);
+  test::writeFile((dir.path() / "pcd" / "000000.pcd").string(), labelled);
   const auto source = openScanSource(dir.path().string());
   ASSERT_EQ(source->size(), 2u);
   EXPECT_TRUE(source->hasLabels());
@@ -96,7 +96,7 @@ TEST(PcdSource, BinaryWithLabelField) {
     for (float v : p[i]) appendRaw(bytes, v);
     appendRaw(bytes, labels[i]);
   }
-  test::writeBytes(dir.file("scan.pcd"), bytes);
+  test::writeFile(dir.file("scan.pcd"), bytes);
   PcdSource source(dir.file("scan.pcd"));
   EXPECT_TRUE(source.hasLabels());
   const Scan scan = source.read(0);
@@ -129,7 +129,7 @@ TEST(PcdSource, BinaryCompressedDoublePrecision) {
   std::string bytes = header("x y z", "8 8 8", "F F F", 2, "binary_compressed");
   appendRaw(bytes, static_cast<uint32_t>(lzf.size()));
   appendRaw(bytes, static_cast<uint32_t>(raw.size()));
-  test::writeBytes(dir.file("c.pcd"), bytes + lzf);
+  test::writeFile(dir.file("c.pcd"), bytes + lzf);
   const Scan scan = PcdSource(dir.file("c.pcd")).read(0);
   ASSERT_EQ(scan.points.size(), 2u);
   EXPECT_EQ(scan.points[0], octomap::point3d(1.5f, 2.5f, 3.5f));
@@ -139,21 +139,21 @@ TEST(PcdSource, BinaryCompressedDoublePrecision) {
   std::string lying = header("x y z", "8 8 8", "F F F", 100, "binary_compressed");
   appendRaw(lying, static_cast<uint32_t>(lzf.size()));
   appendRaw(lying, static_cast<uint32_t>(100 * 24));
-  test::writeBytes(dir.file("lying.pcd"), lying + lzf);
+  test::writeFile(dir.file("lying.pcd"), lying + lzf);
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("lying.pcd")).read(0); }, "lying.pcd", "PCL could not read"));
   // ...and a claim no LZF block of that size can hold is refused before
   // anything is allocated.
   lying = header("x y z", "8 8 8", "F F F", 10000000, "binary_compressed");
   appendRaw(lying, static_cast<uint32_t>(lzf.size()));
   appendRaw(lying, static_cast<uint32_t>(10000000 * 24));
-  test::writeBytes(dir.file("lying.pcd"), lying + lzf);
+  test::writeFile(dir.file("lying.pcd"), lying + lzf);
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("lying.pcd")).read(0); }, "lying.pcd",
                                "compressed bytes cannot hold"));
 }
 
 TEST(PcdSource, IdentityPoseIgnoresViewpoint) {
   test::TempDir dir;
-  test::writeBytes(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 1, "ascii", kViewpoint) + "1 2 3\n");
+  test::writeFile(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 1, "ascii", kViewpoint) + "1 2 3\n");
   SourceOptions o;
   o.pose = SourceOptions::Pose::Identity;
   const Scan scan = PcdSource(dir.file("a.pcd"), o).read(0);
@@ -165,7 +165,7 @@ TEST(PcdSource, IdentityPoseIgnoresViewpoint) {
 
 TEST(PcdSource, NoXyzFields) {
   test::TempDir dir;
-  test::writeBytes(dir.file("a.pcd"), header("a y z", "4 4 4", "F F F", 1, "ascii") + "1 2 3\n");
+  test::writeFile(dir.file("a.pcd"), header("a y z", "4 4 4", "F F F", 1, "ascii") + "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("a.pcd")).read(0); }, "a.pcd", "has no x/y/z fields"));
 }
 
@@ -180,23 +180,23 @@ TEST(PcdSource, HugePointCountIsRefusedBeforeAllocating) {
   test::TempDir dir;
   std::string bytes = header("x y z", "4 4 4", "F F F", 1000000000, "binary");
   appendRaw(bytes, 1.0f);
-  test::writeBytes(dir.file("big.pcd"), bytes);
+  test::writeFile(dir.file("big.pcd"), bytes);
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("big.pcd")).read(0); }, "big.pcd", "truncated"));
-  test::writeBytes(dir.file("big.pcd"), header("x y z", "4 4 4", "F F F", 1000000000, "ascii") + "1 2 3\n");
+  test::writeFile(dir.file("big.pcd"), header("x y z", "4 4 4", "F F F", 1000000000, "ascii") + "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("big.pcd")).read(0); }, "big.pcd", "cannot hold them"));
 }
 
 TEST(PcdSource, AsciiWithMissingRows) {
   test::TempDir dir;
-  test::writeBytes(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 3, "ascii") +
+  test::writeFile(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 3, "ascii") +
                                           "1.000000000000 2.000000000000 3.000000000000\n"
                                           "4.000000000000 5.000000000000 6.000000000000\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("a.pcd")).read(0); }, "a.pcd",
                                "truncated: 2 point rows, the header promises 3"));
-  test::writeBytes(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 2, "ascii") + "1.0 2.0 3.0\n4.0 5.0\n");
+  test::writeFile(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 2, "ascii") + "1.0 2.0 3.0\n4.0 5.0\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("a.pcd")).read(0); }, "a.pcd",
                                "line 13: a point row with 2 values, the header's fields need 3"));
-  test::writeBytes(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 2, "ascii") + "1.0 2.0 3.0\n4.0 5.0 six\n");
+  test::writeFile(dir.file("a.pcd"), header("x y z", "4 4 4", "F F F", 2, "ascii") + "1.0 2.0 3.0\n4.0 5.0 six\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("a.pcd")).read(0); }, "a.pcd",
                                "line 13: value \"six\" is not a number"));
 }
@@ -204,23 +204,23 @@ TEST(PcdSource, AsciiWithMissingRows) {
 TEST(PcdSource, GarbageAndHeaderErrors) {
   test::TempDir dir;
   const auto path = dir.file("g.pcd");
-  test::writeBytes(path, std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR garbage", 25));
+  test::writeFile(path, std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR garbage", 25));
   EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "is not a PCD file"));
-  test::writeBytes(path, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n");
+  test::writeFile(path, "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "no DATA line"));
-  test::writeBytes(path, header("x y z", "4 4", "F F F", 1, "ascii") + "1 2 3\n");
+  test::writeFile(path, header("x y z", "4 4", "F F F", 1, "ascii") + "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "different numbers of fields"));
-  test::writeBytes(path, header("x y z", "4 4 4", "F F F", 0, "ascii"));
+  test::writeFile(path, header("x y z", "4 4 4", "F F F", 0, "ascii"));
   EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "contains no points"));
-  test::writeBytes(path, header("x y z", "4 4 4", "F F F", 1, "ascii", "0 0 0 1 0 0") + "1 2 3\n");
+  test::writeFile(path, header("x y z", "4 4 4", "F F F", 1, "ascii", "0 0 0 1 0 0") + "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "VIEWPOINT expects 7 numbers"));
-  test::writeBytes(path, header("x y z", "4 4 4", "F F F", 1, "ascii", "0 0 0 0 0 0 0") + "1 2 3\n");
+  test::writeFile(path, header("x y z", "4 4 4", "F F F", 1, "ascii", "0 0 0 0 0 0 0") + "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "VIEWPOINT is not a pose"));
 }
 
 TEST(PcdSource, LabelThatIsNotAnInteger) {
   test::TempDir dir;
-  test::writeBytes(dir.file("a.pcd"), header("x y z label", "4 4 4 4", "F F F F", 1, "ascii") + "1 2 3 -1\n");
+  test::writeFile(dir.file("a.pcd"), header("x y z label", "4 4 4 4", "F F F F", 1, "ascii") + "1 2 3 -1\n");
   EXPECT_TRUE(throwsInputError([&] { PcdSource(dir.file("a.pcd")).read(0); }, "a.pcd", "label of point 0"));
 }
 
@@ -238,11 +238,11 @@ TEST(PcdSource, EveryTruncationIsAnInputError) {
   const std::string ascii = header("x y z label", "4 4 4 4", "F F F U", 2, "ascii") + "1 2 3 40\n4 5 6 50\n";
   const auto path = dir.file("cut.pcd");
   for (const std::string* full : std::vector<const std::string*>{&binary, &ascii}) {
-    test::writeBytes(path, *full);
+    test::writeFile(path, *full);
     EXPECT_EQ(PcdSource(path).read(0).points.size(), 2u);
     const size_t ends_in_text_number = full == &ascii ? 2 : 0;
     for (size_t n = 0; n + 1 + ends_in_text_number < full->size(); ++n) {
-      test::writeBytes(path, full->substr(0, n));
+      test::writeFile(path, full->substr(0, n));
       EXPECT_TRUE(throwsInputError([&] { PcdSource(path).read(0); }, path, "")) << "prefix of " << n << " bytes";
     }
   }

@@ -94,10 +94,10 @@ TEST(ScanGraphSource, IdentityPosesKeepNodeFramePoints) {
 // InputError naming the file, never a crash or a silent short read.
 TEST(ScanGraphSource, EveryTruncationIsAnInputError) {
   test::TempDir dir;
-  const std::string full = test::readBytes(writeOctomapGraph(dir.file("full.graph")));
+  const std::string full = test::readFile(writeOctomapGraph(dir.file("full.graph")));
   const auto cut = dir.file("cut.graph");
   for (size_t n = 0; n < full.size(); ++n) {
-    test::writeBytes(cut, full.substr(0, n));
+    test::writeFile(cut, full.substr(0, n));
     EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(cut); }, cut, "")) << "prefix of " << n << " bytes";
   }
 }
@@ -117,45 +117,45 @@ TEST(ScanGraphSource, HugeCountsAreRefusedBeforeAllocating) {
   std::string bytes;
   appendRaw(bytes, uint32_t{0xFFFFFFFFu});
   bytes += std::string(200, '\0');
-  test::writeBytes(path, bytes);
+  test::writeFile(path, bytes);
   EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(path); }, path, "4294967295 nodes need at least"));
 
-  std::string real = test::readBytes(kSpherical);
+  std::string real = test::readFile(kSpherical);
   const uint32_t many = 0x7FFFFFFF;
   std::memcpy(&real[4], &many, 4);
-  test::writeBytes(path, real);
+  test::writeFile(path, real);
   EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(path); }, path, "declares 2147483647 points"));
 }
 
 TEST(ScanGraphSource, BadMarkersTrailingBytesAndNoNodes) {
   test::TempDir dir;
   const auto path = dir.file("bad.graph");
-  std::string real = test::readBytes(kSpherical);
+  std::string real = test::readFile(kSpherical);
   const size_t pose_at = real.size() - 72;  // translation marker of the node pose
   std::string bad = real;
   bad[pose_at] = 9;
-  test::writeBytes(path, bad);
+  test::writeFile(path, bad);
   EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(path); }, path, "translation should start with 3"));
 
   bad = real;
   bad[8] = 7;  // marker of the first point
-  test::writeBytes(path, bad);
+  test::writeFile(path, bad);
   ScanGraphSource opened(path);  // points are checked when read
   EXPECT_TRUE(throwsInputError([&] { opened.read(0); }, path, "point 0 of node 0 should start with 3"));
 
-  test::writeBytes(path, real + "extra");
+  test::writeFile(path, real + "extra");
   EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(path); }, path, "5 unexpected bytes"));
 
   std::string empty;
   appendRaw(empty, uint32_t{0});
   appendRaw(empty, uint32_t{0});
-  test::writeBytes(path, empty);
+  test::writeFile(path, empty);
   EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(path); }, path, "0 nodes"));
 
   bad = real;
   const double zero = 0.0;
   std::memcpy(&bad[pose_at + 28 + 4], &zero, 8);  // w of the rotation
-  test::writeBytes(path, bad);
+  test::writeFile(path, bad);
   EXPECT_TRUE(throwsInputError([&] { ScanGraphSource s(path); }, path, "not a unit quaternion"));
 }
 

@@ -55,7 +55,7 @@ TEST(XyzSource, ReadsRealBzip2Scan) {
 
 TEST(XyzSource, PlainDatMatchesTheCompressedOne) {
   test::TempDir dir;
-  test::writeBytes(dir.file("scan.dat"), bunzip(test::readBytes(kScanBz2)));
+  test::writeFile(dir.file("scan.dat"), bunzip(test::readFile(kScanBz2)));
   const Scan plain = XyzSource(dir.file("scan.dat")).read(0);
   const Scan compressed = XyzSource(kScanBz2).read(0);
   ASSERT_EQ(plain.points.size(), 88206u);
@@ -87,33 +87,33 @@ TEST(XyzSource, CorruptBzip2) {
   // The stream's CRC sits in the last bytes: every point decodes, then the
   // check fails.
   std::string bytes = bzip("1 2 3\n4 5 6\n");
-  ASSERT_EQ(XyzSource((test::writeBytes(path, bytes), path)).read(0).points.size(), 2u);
+  ASSERT_EQ(XyzSource((test::writeFile(path, bytes), path)).read(0).points.size(), 2u);
   bytes[bytes.size() - 3] = static_cast<char>(bytes[bytes.size() - 3] ^ 0x10);
-  test::writeBytes(path, bytes);
+  test::writeFile(path, bytes);
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, "corrupt bzip2 data"));
   // A flipped byte inside a block of the real scan: whichever is noticed
   // first, garbage text or the block CRC, it is an InputError on that file.
-  bytes = test::readBytes(kScanBz2);
+  bytes = test::readFile(kScanBz2);
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5A);
-  test::writeBytes(path, bytes);
+  test::writeFile(path, bytes);
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, ""));
 }
 
 TEST(XyzSource, NotBzip2AndTrailingGarbage) {
   test::TempDir dir;
   const auto path = dir.file("scan.dat.bz2");
-  test::writeBytes(path, "1 2 3\n");
+  test::writeFile(path, "1 2 3\n");
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, "is not bzip2 data"));
   // Bytes after a complete stream are ignored, as the bzip2 tool does.
-  test::writeBytes(path, bzip("1 2 3\n") + "garbage");
+  test::writeFile(path, bzip("1 2 3\n") + "garbage");
   EXPECT_EQ(XyzSource(path).read(0).points.size(), 1u);
 }
 
 TEST(XyzSource, ConcatenatedBzip2StreamsAreOneScan) {
   test::TempDir dir;
   const auto path = dir.file("twice.xyz.bz2");
-  const std::string one = test::readBytes(kScanBz2);
-  test::writeBytes(path, one + one);
+  const std::string one = test::readFile(kScanBz2);
+  test::writeFile(path, one + one);
   const Scan scan = XyzSource(path).read(0);
   ASSERT_EQ(scan.points.size(), 2u * 88206u);
   EXPECT_EQ(scan.points[88206], octomap::point3d(-0.0434742f, -4.82982f, 0.499645f));
@@ -122,7 +122,7 @@ TEST(XyzSource, ConcatenatedBzip2StreamsAreOneScan) {
 TEST(XyzSource, CommentsExtraColumnsCrlfAndNonFinite) {
   test::TempDir dir;
   const auto path = dir.file("scan.txt");
-  test::writeBytes(path,
+  test::writeFile(path,
                    "# x y z intensity\r\n"
                    "1 2 3 0.5 extra\r\n"
                    "\r\n"
@@ -143,18 +143,18 @@ TEST(XyzSource, CommentsExtraColumnsCrlfAndNonFinite) {
 TEST(XyzSource, MalformedLineNamesItsLine) {
   test::TempDir dir;
   const auto path = dir.file("scan.xyz");
-  test::writeBytes(path, "1 2 3\n4 5\n");
+  test::writeFile(path, "1 2 3\n4 5\n");
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, "line 2: expected \"x y z\""));
-  test::writeBytes(path, "1 2 3\n# c\n4 5 six\n");
+  test::writeFile(path, "1 2 3\n# c\n4 5 six\n");
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, "line 3: value \"six\" is not a number"));
 }
 
 TEST(XyzSource, EmptyAndBinaryFiles) {
   test::TempDir dir;
   const auto path = dir.file("scan.dat");
-  test::writeBytes(path, "# nothing here\n\n");
+  test::writeFile(path, "# nothing here\n\n");
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, "contains no points"));
-  test::writeBytes(path, std::string(3 << 20, '\x01'));  // no newline for 3 MiB
+  test::writeFile(path, std::string(3 << 20, '\x01'));  // no newline for 3 MiB
   EXPECT_TRUE(throwsInputError([&] { XyzSource(path).read(0); }, path, "not a text log"));
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "FileBytes.h"
 #include "TempDir.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/io/KittiFormat.h"
@@ -16,14 +17,9 @@
 namespace cndt::sim {
 namespace {
 
-namespace fs = std::filesystem;
+using cndt::test::readFile;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+namespace fs = std::filesystem;
 
 /// A small two-sequence scenario, quick to write.
 Scenario smallLifelong(uint64_t seed) {
@@ -103,7 +99,7 @@ TEST(SimWriter, TraversalsShareOneWorldFrame) {
 std::map<std::string, std::string> folderContents(const fs::path& root) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = slurp(e.path());
+    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = readFile(e.path());
   return files;
 }
 
