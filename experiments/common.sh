@@ -135,41 +135,30 @@ in_work() {
   (cd "$WORK" && "${args[@]}")
 }
 
-# run_dynamic NAME VARIANTS INPUT...: `cndt eval dynamic` into
-# $RESULTS/dynamic-NAME.csv (+ -summary.csv) and its table into
-# $RESULTS/dynamic-NAME.md, unless a fresh result is there already.
-run_dynamic() {
-  local name=$1 variants=$2
-  shift 2
-  local csv="$RESULTS/dynamic-$name.csv" key="dynamic|$variants|$*|$FRAMES|${RUN_ID:-}"
+# run_eval KIND NAME VARIANTS INPUT...: `cndt eval KIND` (dynamic or
+# lifelong) into $RESULTS/NAME.csv (+ the files beside it) and its table
+# into $RESULTS/NAME.md, unless a fresh result is there already.
+run_eval() {
+  local kind=$1 name=$2 variants=$3
+  shift 3
+  local csv="$RESULTS/$name.csv" key="$kind|$variants|$*|$FRAMES|${RUN_ID:-}"
   if fresh "$csv" "$key"; then
     log "reusing $csv"
     return
   fi
   materialize "$@"
-  log "cndt eval dynamic: $name, $# inputs, variants $variants"
+  log "cndt eval $kind: $name, $# inputs, variants $variants"
   local common
   mapfile -t common < <(eval_args)
-  in_work "$CNDT" eval dynamic "$@" --variants "$variants" "${common[@]}" --csv "$csv" >"$RESULTS/dynamic-$name.md"
+  in_work "$CNDT" eval "$kind" "$@" --variants "$variants" "${common[@]}" --csv "$csv" >"$RESULTS/$name.md"
   remember "$csv" "$key"
 }
 
-# run_lifelong NAME VARIANTS DATASET...: `cndt eval lifelong` likewise.
-run_lifelong() {
-  local name=$1 variants=$2
-  shift 2
-  local csv="$RESULTS/$name.csv" key="lifelong|$variants|$*|$FRAMES|${RUN_ID:-}"
-  if fresh "$csv" "$key"; then
-    log "reusing $csv"
-    return
-  fi
-  materialize "$@"
-  log "cndt eval lifelong: $name, $# datasets, variants $variants"
-  local common
-  mapfile -t common < <(eval_args)
-  in_work "$CNDT" eval lifelong "$@" --variants "$variants" "${common[@]}" --csv "$csv" >"$RESULTS/$name.md"
-  remember "$csv" "$key"
-}
+# run_dynamic NAME VARIANTS INPUT...: results in $RESULTS/dynamic-NAME.*.
+run_dynamic() { run_eval dynamic "dynamic-$1" "${@:2}"; }
+
+# run_lifelong NAME VARIANTS DATASET...: results in $RESULTS/NAME.*.
+run_lifelong() { run_eval lifelong "$@"; }
 
 # split_curve CSV VARIANT OUT: rows of one variant of a -curve-mean.csv as
 # "since_seen mean min max" (gnuplot data).
