@@ -7,6 +7,12 @@ target_link_libraries(bench_update PRIVATE cndt_octomap cndt_octomap_io benchmar
 target_compile_definitions(bench_update PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
 cndt_set_warnings(bench_update)
 
+# The same scans, split by pipeline step: which steps scale with threads.
+add_executable(bench_stages bench_stages.cpp BenchData.cpp)
+target_link_libraries(bench_stages PRIVATE cndt_octomap cndt_octomap_io)
+target_compile_definitions(bench_stages PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
+cndt_set_warnings(bench_stages)
+
 # Long simulated runs: per-scan time as the map grows, memory over 5000 scans.
 if(TARGET cndt_octomap_sim)
   add_executable(bench_soak bench_soak.cpp BenchData.cpp)

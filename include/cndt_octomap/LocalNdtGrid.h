@@ -12,6 +12,7 @@
 #include <octomap/Pointcloud.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <utility>
@@ -19,13 +20,55 @@
 
 namespace cndt {
 
+/// (label, points) pairs of one cell. The first few live inline: most
+/// cells see one or two labels, and a scan has tens of thousands of cells,
+/// so a heap block per cell would cost more than the cell's sums.
+class LabelPoints {
+ public:
+  using value_type = std::pair<uint32_t, uint32_t>;
+
+  const value_type* begin() const { return heap_.empty() ? inline_.data() : heap_.data(); }
+  const value_type* end() const { return begin() + size_; }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const value_type& front() const { return *begin(); }
+  const value_type& operator[](size_t i) const { return begin()[i]; }
+
+  /// Adds `points` to `label`'s count (a new entry at the end if absent).
+  void add(uint32_t label, uint32_t points) {
+    value_type* b = mutableBegin();
+    for (uint32_t i = 0; i < size_; ++i)
+      if (b[i].first == label) {
+        b[i].second += points;
+        return;
+      }
+    if (heap_.empty() && size_ < kInline) {
+      inline_[size_++] = {label, points};
+      return;
+    }
+    if (heap_.empty()) heap_.assign(inline_.begin(), inline_.end());
+    heap_.emplace_back(label, points);
+    ++size_;
+  }
+  /// Heaviest first; ties by label.
+  void sortHeaviestFirst();
+
+ private:
+  static constexpr uint32_t kInline = 3;
+  value_type* mutableBegin() { return heap_.empty() ? inline_.data() : heap_.data(); }
+
+  std::array<value_type, kInline> inline_{};
+  std::vector<value_type> heap_;  // every entry, once there are more than kInline
+  uint32_t size_ = 0;
+};
+
 struct LocalNdtCell {
   octomap::OcTreeKey key;
   uint32_t count = 0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   /// (label, points) pairs, heaviest first; ties by label.
-  std::vector<std::pair<uint32_t, uint32_t>> labels;
+  LabelPoints labels;
 };
 
 struct LocalGridLimits {

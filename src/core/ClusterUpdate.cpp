@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 
 #include "RadixSort.h"
 #include "TreeInternals.h"
@@ -21,6 +20,52 @@ ClusterUpdate::ClusterUpdate(NdtUpdate& update, const LocalNdtGrid& grid)
 ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) const {
   auto* const* node = tree_.internals_->cells.find(detail::packKey(key));
   return node ? *node : nullptr;
+}
+
+template <typename Keep>
+std::vector<uint32_t> ClusterUpdate::selectUpdates(Keep keep) {
+  const size_t n = update_.updates_.size();
+  const size_t parts = tree_.threads_ <= 1 || n < 4096 ? 1 : 8 * tree_.threads_;
+  std::vector<std::vector<uint32_t>> found(parts);
+  update_.parallelFor(parts, 1, [&](size_t p) {
+    for (size_t i = p * n / parts; i < (p + 1) * n / parts; ++i)
+      if (keep(i)) found[p].push_back(static_cast<uint32_t>(i));
+  });
+  std::vector<uint32_t> all;
+  for (const std::vector<uint32_t>& f : found) all.insert(all.end(), f.begin(), f.end());
+  return all;
+}
+
+void ClusterUpdate::mergeUpdates(const std::vector<CellUpdate>& extra) {
+  std::vector<CellUpdate>& updates = update_.updates_;
+  std::vector<CellUpdate>& merged = tree_.internals_->updates_merged;
+  // extra[k] lands before updates[at[k]]: every block of updates is copied
+  // shifted by the number of extra cells before it.
+  std::vector<size_t> at(extra.size());
+  for (size_t k = 0; k < extra.size(); ++k)
+    at[k] = static_cast<size_t>(
+        std::lower_bound(updates.begin(), updates.end(), extra[k].morton,
+                         [](const CellUpdate& u, uint64_t m) { return u.morton < m; }) -
+        updates.begin());
+  detail::reserveWithHeadroom(merged, updates.size() + extra.size());
+  merged.resize(updates.size() + extra.size());
+  const size_t n = updates.size();
+  const size_t parts = tree_.threads_ <= 1 || n < 4096 ? 1 : 4 * tree_.threads_;
+  update_.parallelFor(parts, 1, [&](size_t p) {
+    const size_t lo = p * n / parts, hi = (p + 1) * n / parts;
+    // Extra cells that go before updates[lo], and those within the block.
+    size_t k = static_cast<size_t>(std::lower_bound(at.begin(), at.end(), lo) - at.begin());
+    for (size_t i = lo; i < hi; ++i) {
+      while (k < at.size() && at[k] == i) {
+        merged[i + k] = extra[k];
+        ++k;
+      }
+      merged[i + k] = updates[i];
+    }
+    if (p + 1 == parts)
+      for (; k < at.size(); ++k) merged[n + k] = extra[k];  // after the last update
+  });
+  updates.swap(merged);
 }
 
 size_t ClusterUpdate::touchedIndex(uint32_t root) {
@@ -59,11 +104,13 @@ void ClusterUpdate::shareEvidence() {
   std::vector<MemberScratch> members;
 
   // Observed members: rule 3, evidence counts, the S_i they share.
-  for (size_t i = 0; i < updates.size(); ++i) {
+  const std::vector<uint32_t> observed_members = selectUpdates([&](size_t i) {
+    const NdtCell* cell = updates[i].node ? updates[i].node->payload() : nullptr;
+    return cell && cell->cluster != 0;
+  });
+  for (const uint32_t i : observed_members) {
     CellUpdate& u = updates[i];
-    if (!u.node) continue;
     NdtCell* cell = u.node->payload();
-    if (!cell || cell->cluster == 0) continue;
     const uint32_t root = clusters.find(cell->cluster);
     const ClusterIndex::Cluster& c = clusters.cluster(root);
     const bool hit = u.local_cell >= 0;
@@ -166,14 +213,9 @@ void ClusterUpdate::shareEvidence() {
     }
   }
   if (!via_cluster.empty()) {
-    auto by_morton = [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; };
-    std::sort(via_cluster.begin(), via_cluster.end(), by_morton);
-    std::vector<CellUpdate>& merged = tree_.internals_->updates_merged;
-    merged.clear();
-    detail::reserveWithHeadroom(merged, updates.size() + via_cluster.size());
-    std::merge(updates.begin(), updates.end(), via_cluster.begin(), via_cluster.end(),
-               std::back_inserter(merged), by_morton);
-    updates.swap(merged);
+    std::sort(via_cluster.begin(), via_cluster.end(),
+              [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
+    mergeUpdates(via_cluster);
   }
 }
 
@@ -209,60 +251,100 @@ void ClusterUpdate::clearVacatedClusters() {
 
 void ClusterUpdate::growClusters() {
   ClusterIndex& clusters = tree_.clusters_;
-  std::vector<uint32_t> grown;
+  const std::vector<CellUpdate>& updates = update_.updates_;
+  // What growth reads does not change while it runs (occupancy, labels,
+  // hits of this scan), only cluster ids do: the cells that may grow and
+  // their eligible neighbours are found on the tree's threads, and the
+  // union-find work on them runs serially in Morton order.
+  struct Neighbour {
+    octomap::OcTreeKey key;
+    ClusteredNdtOcTreeNode* node;
+    bool hit;  // hit in this scan
+  };
+  struct Seed {
+    ClusteredNdtOcTreeNode* node;
+    octomap::OcTreeKey key;
+    uint16_t cls, inst;
+    uint32_t first_neighbour, neighbours;
+  };
+  struct Part {
+    std::vector<Seed> seeds;
+    std::vector<Neighbour> neighbours;
+  };
   auto eligible = [&](const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) {
     if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
     const NdtCell* c = node->payload();
     if (c->labels.majorityClass() != cls) return false;
     return !settings_.instance_aware || c->labels.majorityInstance() == inst;
   };
-  for (const CellUpdate& u : update_.updates_) {
-    if (u.local_cell < 0) continue;
-    ClusteredNdtOcTreeNode* node = cellAt(u.key);
-    if (!node || !tree_.isNodeOccupied(node)) continue;
-    NdtCell& cell = *node->payload();
-    const uint16_t cls = cell.labels.majorityClass();
-    if (!settings_.isClusterable(cls)) continue;
-    const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
-    uint32_t root;
-    if (cell.cluster == 0) {
-      root = clusters.create(cls, inst);
-      clusters.addMember(root, u.key);
-      cell.cluster = root;
-      cell.membership = 1.0f;
-    } else {
-      root = clusters.find(cell.cluster);
-      const ClusterIndex::Cluster& c = clusters.cluster(root);
-      if (c.label != cls || (settings_.instance_aware && c.instance != inst)) continue;
-    }
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          if (dx == 0 && dy == 0 && dz == 0) continue;
-          const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
-                                      static_cast<octomap::key_type>(u.key[1] + dy),
-                                      static_cast<octomap::key_type>(u.key[2] + dz));
-          ClusteredNdtOcTreeNode* other = cellAt(nk);
-          if (!eligible(other, cls, inst)) continue;
-          NdtCell& oc = *other->payload();
-          if (oc.cluster != 0) {
-            const uint32_t r2 = clusters.find(oc.cluster);
-            if (r2 == root) continue;
-            const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
-            if (c2.label != cls || (settings_.instance_aware && c2.instance != inst)) continue;
-            root = clusters.unite(root, r2);
-            grown.push_back(root);
-          } else {
-            // An unclustered neighbour joins only on fresh evidence of its
-            // own: a hit in this scan (cells that left by membership stay out
-            // until they are hit again).
+  const size_t n = updates.size();
+  const size_t part_count = tree_.threads_ <= 1 || n < 4096 ? 1 : 8 * tree_.threads_;
+  std::vector<Part> parts(part_count);
+  update_.parallelFor(part_count, 1, [&](size_t p) {
+    Part& part = parts[p];
+    for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
+      const CellUpdate& u = updates[i];
+      if (u.local_cell < 0) continue;
+      ClusteredNdtOcTreeNode* node = cellAt(u.key);
+      if (!node || !tree_.isNodeOccupied(node)) continue;
+      const NdtCell& cell = *node->payload();
+      const uint16_t cls = cell.labels.majorityClass();
+      if (!settings_.isClusterable(cls)) continue;
+      const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
+      Seed seed{node, u.key, cls, inst, static_cast<uint32_t>(part.neighbours.size()), 0};
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            if (dx == 0 && dy == 0 && dz == 0) continue;
+            const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
+                                        static_cast<octomap::key_type>(u.key[1] + dy),
+                                        static_cast<octomap::key_type>(u.key[2] + dz));
+            ClusteredNdtOcTreeNode* other = cellAt(nk);
+            if (!eligible(other, cls, inst)) continue;
             const CellUpdate* hit = update_.findUpdate(nk);
-            if (!hit || hit->local_cell < 0) continue;
-            clusters.addMember(root, nk);
-            oc.cluster = root;
-            oc.membership = 1.0f;
+            part.neighbours.push_back({nk, other, hit && hit->local_cell >= 0});
+            ++seed.neighbours;
           }
+      part.seeds.push_back(seed);
+    }
+  });
+
+  std::vector<uint32_t> grown;
+  for (const Part& part : parts) {
+    for (const Seed& seed : part.seeds) {
+      NdtCell& cell = *seed.node->payload();
+      uint32_t root;
+      if (cell.cluster == 0) {
+        root = clusters.create(seed.cls, seed.inst);
+        clusters.addMember(root, seed.key);
+        cell.cluster = root;
+        cell.membership = 1.0f;
+      } else {
+        root = clusters.find(cell.cluster);
+        const ClusterIndex::Cluster& c = clusters.cluster(root);
+        if (c.label != seed.cls || (settings_.instance_aware && c.instance != seed.inst)) continue;
+      }
+      for (uint32_t k = seed.first_neighbour; k < seed.first_neighbour + seed.neighbours; ++k) {
+        const Neighbour& nb = part.neighbours[k];
+        NdtCell& oc = *nb.node->payload();
+        if (oc.cluster != 0) {
+          const uint32_t r2 = clusters.find(oc.cluster);
+          if (r2 == root) continue;
+          const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
+          if (c2.label != seed.cls || (settings_.instance_aware && c2.instance != seed.inst)) continue;
+          root = clusters.unite(root, r2);
+          grown.push_back(root);
+        } else {
+          // An unclustered neighbour joins only on fresh evidence of its
+          // own: a hit in this scan (cells that left by membership stay out
+          // until they are hit again).
+          if (!nb.hit) continue;
+          clusters.addMember(root, nb.key);
+          oc.cluster = root;
+          oc.membership = 1.0f;
         }
+      }
+    }
   }
   // Canonical ids: every cell names its root.
   for (uint32_t& id : grown) id = clusters.find(id);

@@ -50,6 +50,14 @@ class ClusterUpdate {
     double delta = 0.0;
   };
 
+  /// Indices i of updates_ with keep(i), in order: the scan over all of a
+  /// scan's updates runs on the tree's threads, the work on the few it
+  /// selects stays serial (and so in a fixed order).
+  template <typename Keep>
+  std::vector<uint32_t> selectUpdates(Keep keep);
+  /// updates_ merged with `extra` (sorted, keys not in updates_), in Morton
+  /// order, copied in parallel.
+  void mergeUpdates(const std::vector<CellUpdate>& extra);
   size_t touchedIndex(uint32_t root);
   bool matchesCluster(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const;
   double matchingHitLogOdds(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const;
