@@ -69,24 +69,29 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   const Eigen::Vector3d origin(origin_pt.x(), origin_pt.y(), origin_pt.z());
   const auto& index = internals.cells;
 
-  // The scan's own Gaussians, for cells the map has no Gaussian of yet.
-  struct ScanGaussian {
-    Eigen::Vector3d mean;
-    Eigen::Matrix3d inverse;
-  };
-  std::vector<ScanGaussian> scan_gaussians;
+  // The scan's own Gaussians, for cells the map has no Gaussian of yet: one
+  // slot per local cell, the inverses computed on the tree's threads.
+  std::vector<ScanGaussian>& scan_gaussians = internals.scan_gaussians;
+  scan_gaussians.clear();
   detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian
                                                      ? grid.cells.size() + 16
                                                      : 16);
   if (model.judge_new_cells_by_scan_gaussian) {
-    for (const LocalNdtCell& c : grid.cells) {
-      if (c.count < model.min_points_for_gaussian) continue;
-      Eigen::Matrix3d inv;
-      if (!regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, inv))
-        continue;
-      scan_gaussians.push_back({c.mean, inv});
-      scan_gaussian_of[detail::packKey(c.key)] = static_cast<uint32_t>(scan_gaussians.size());
-    }
+    scan_gaussians.resize(grid.cells.size());
+    const size_t blocks = (grid.cells.size() + 1023) / 1024;
+    parallelFor(blocks, 1, [&](size_t b) {
+      for (size_t i = b * 1024; i < std::min(grid.cells.size(), (b + 1) * 1024); ++i) {
+        const LocalNdtCell& c = grid.cells[i];
+        ScanGaussian& g = scan_gaussians[i];
+        g.mean = c.mean;
+        g.valid = c.count >= model.min_points_for_gaussian &&
+                  regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio,
+                                               g.inverse);
+      }
+    });
+    for (size_t i = 0; i < grid.cells.size(); ++i)
+      if (scan_gaussians[i].valid)
+        scan_gaussian_of[detail::packKey(grid.cells[i].key)] = static_cast<uint32_t>(i + 1);
   }
 
   // Each voxel is classified once per thread, on its first visit: no
@@ -151,25 +156,30 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
     s.traversed = 0;
     s.last_block = nullptr;
   };
-  // Every thread's table goes into one list; sorting it by Morton code puts
-  // the entries of one cell side by side, and integer sums merge them.
-  // Each thread's table becomes a list of records; sorting them all by
-  // Morton code puts the entries of one cell side by side, and integer sums
-  // merge them.
+  // Each thread's table becomes a list of records in Morton order, sorted
+  // on that thread: its blocks are sorted by the Morton code of the block
+  // (a voxel's code is its block's, shifted, with the child index below),
+  // then read out child by child. The lists are merged in gatherUpdates.
   auto collect = [](RayScratch& s) {
-    s.evidence.clear();
-    detail::reserveWithHeadroom(s.evidence, 3 * s.map.blocksUsed());
+    s.block_order.clear();
     s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
-      const octomap::OcTreeKey base = detail::unpackKey(block_key);
+      s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
+    });
+    detail::radixSortByKey(s.block_order, s.block_order_scratch,
+                           [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
+    s.evidence.clear();
+    detail::reserveWithHeadroom(s.evidence, 3 * s.block_order.size());
+    for (const RayScratch::BlockRef& ref : s.block_order) {
+      const octomap::OcTreeKey base = detail::unpackKey(ref.block->tagged & BlockMap::kKeyMask);
       for (unsigned child = 0; child < 8; ++child) {
-        const TraversalEntry& e = b.entries[child];
+        const TraversalEntry& e = ref.block->entries[child];
         if (e.pass == TraversalEntry::kUnvisited) continue;
         const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
                                      static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
                                      static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
         RayEvidence r;
         r.packed_key = detail::packKey(key);
-        r.morton = mortonCode(key);
+        r.morton = (ref.morton << 3) | child;
         r.miss_points = e.miss_points;
         if (e.pass >= 0) {
           const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
@@ -180,7 +190,7 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
         }
         s.evidence.push_back(r);
       }
-    });
+    }
   };
   std::vector<RayScratch*> used;
   if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
@@ -200,20 +210,10 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
       if (s.traversed > 0) used.push_back(&s);
   }
   parallelFor(used.size(), 1, [&](size_t i) { collect(*used[i]); });
-  std::vector<size_t> offset(used.size() + 1, 0);
-  for (size_t i = 0; i < used.size(); ++i) {
-    offset[i + 1] = offset[i] + used[i]->evidence.size();
-    stats_.traversed_cells += used[i]->traversed;
+  for (RayScratch* s : used) {
+    stats_.traversed_cells += s->traversed;
+    internals.evidence.push_back(&s->evidence);
   }
-  detail::reserveWithHeadroom(internals.evidence, offset.back());
-  internals.evidence.resize(offset.back());
-  parallelFor(used.size(), 1, [&](size_t i) {
-    std::copy(used[i]->evidence.begin(), used[i]->evidence.end(), internals.evidence.begin() + static_cast<std::ptrdiff_t>(offset[i]));
-  });
-  detail::radixSort48(internals.evidence, internals.evidence_scratch,
-                      [](const RayEvidence& r) { return r.morton; },
-                      [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); },
-                      tree_.threads_ <= 1 ? 1 : 4 * tree_.threads_);
 }
 
 // ---- gather: one update per touched cell, Morton order ------------------------------
@@ -223,49 +223,64 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   const double logit_hit = logit(model.prob_hit);
   const double logit_miss = logit(model.prob_miss);
   const auto& index = tree_.internals_->cells;
-  const std::vector<RayEvidence>& evidence = tree_.internals_->evidence;
+  // One list of ray evidence per thread that cast rays, each in Morton
+  // order; a cell appears at most once per list.
+  const std::vector<const std::vector<RayEvidence>*>& lists = tree_.internals_->evidence;
+  const size_t n_lists = lists.size();
   std::vector<uint64_t> cell_morton(grid.cells.size());
   for (size_t c = 0; c < grid.cells.size(); ++c) cell_morton[c] = mortonCode(grid.cells[c].key);
 
-  // Parts: Morton ranges that start where a cell's evidence starts, each
-  // merging its ray evidence (several entries per cell when several threads
-  // saw it) with its local cells (the hits). Concatenated in order, the
-  // parts are sorted.
+  // Parts: Morton ranges [m_begin[p], m_begin[p + 1]), bounded by quantiles
+  // of the longest list. Each part merges the lists' records of its range
+  // with its local cells (the hits); concatenated in order, the parts are
+  // sorted.
   const size_t parts = tree_.threads_ <= 1 ? 1 : 8 * tree_.threads_;
-  std::vector<size_t> e_begin(parts + 1, evidence.size());
   std::vector<uint64_t> m_begin(parts + 1, ~0ull);
-  e_begin[0] = 0;
   m_begin[0] = 0;
-  for (size_t p = 1; p < parts; ++p) {
-    size_t i = std::max(e_begin[p - 1], p * evidence.size() / parts);
-    while (i < evidence.size() && i > 0 && evidence[i].morton == evidence[i - 1].morton) ++i;
-    e_begin[p] = i;
-    m_begin[p] = i < evidence.size() ? evidence[i].morton : ~0ull;
-  }
+  const std::vector<RayEvidence>* longest = nullptr;
+  for (const auto* l : lists)
+    if (!longest || l->size() > longest->size()) longest = l;
+  for (size_t p = 1; p < parts; ++p)
+    m_begin[p] = longest && !longest->empty() ? (*longest)[p * longest->size() / parts].morton : ~0ull;
+  auto lowerBound = [](const std::vector<RayEvidence>& l, uint64_t m) {
+    return static_cast<size_t>(std::lower_bound(l.begin(), l.end(), m,
+                                                [](const RayEvidence& r, uint64_t v) { return r.morton < v; }) -
+                               l.begin());
+  };
   std::vector<std::vector<CellUpdate>>& out = tree_.internals_->update_parts;
   out.resize(parts);
   parallelFor(parts, 1, [&](size_t p) {
     std::vector<CellUpdate>& part = out[p];
     part.clear();
-    size_t e = e_begin[p];
-    const size_t e_end = e_begin[p + 1];
+    const bool last = p + 1 == parts;
+    std::vector<size_t> e(n_lists), e_end(n_lists);
+    size_t records = 0;
+    for (size_t l = 0; l < n_lists; ++l) {
+      e[l] = lowerBound(*lists[l], m_begin[p]);
+      e_end[l] = last ? lists[l]->size() : lowerBound(*lists[l], m_begin[p + 1]);
+      records += e_end[l] - e[l];
+    }
     size_t c = static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m_begin[p]) -
                                    cell_morton.begin());
-    const size_t c_end = p + 1 == parts ? grid.cells.size()
-                                        : static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(),
-                                                                               m_begin[p + 1]) -
-                                                              cell_morton.begin());
-    detail::reserveWithHeadroom(part, (e_end - e) + (c_end - c));
-    while (e < e_end || c < c_end) {
-      const uint64_t m_e = e < e_end ? evidence[e].morton : ~0ull;
-      const uint64_t m_c = c < c_end ? cell_morton[c] : ~0ull;
+    const size_t c_end = last ? grid.cells.size()
+                              : static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(),
+                                                                     m_begin[p + 1]) -
+                                                    cell_morton.begin());
+    detail::reserveWithHeadroom(part, records + (c_end - c));
+    for (;;) {
+      uint64_t m = c < c_end ? cell_morton[c] : ~0ull;
+      for (size_t l = 0; l < n_lists; ++l)
+        if (e[l] < e_end[l]) m = std::min(m, (*lists[l])[e[l]].morton);
+      if (m == ~0ull) break;  // 48-bit codes: never a real one
       CellUpdate u;
-      u.morton = std::min(m_e, m_c);
+      u.morton = m;
       int64_t pass_fx = 0, decisive_fx = 0;
       uint64_t miss_points = 0;
       bool have_node = false;
-      for (; e < e_end && evidence[e].morton == u.morton; ++e) {
-        const RayEvidence& r = evidence[e];
+      // Integer sums: the same whichever thread saw which part of a cell.
+      for (size_t l = 0; l < n_lists; ++l) {
+        if (e[l] == e_end[l] || (*lists[l])[e[l]].morton != m) continue;
+        const RayEvidence& r = (*lists[l])[e[l]++];
         u.key = detail::unpackKey(r.packed_key);
         pass_fx += r.pass_fx;
         decisive_fx += r.decisive_fx;
@@ -274,7 +289,7 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
         if (r.node) u.node = r.node;
         have_node = true;  // the ray step looked the cell up
       }
-      if (c < c_end && m_c == u.morton) {
+      if (c < c_end && cell_morton[c] == m) {
         u.key = grid.cells[c].key;
         u.local_cell = static_cast<int32_t>(c);
         u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);

@@ -59,13 +59,25 @@ struct RayEvidence {
 
 /// One thread's ray tables, kept from scan to scan.
 struct RayScratch {
+  struct BlockRef {
+    uint64_t morton;  ///< of the block (a key with every coordinate halved)
+    const detail::ScanBlockMap<TraversalEntry>::Block* block;
+  };
   detail::ScanBlockMap<TraversalEntry> map;
   std::vector<PassRecord> passes;
-  std::vector<RayEvidence> evidence;  ///< this thread's table as records
+  std::vector<BlockRef> block_order, block_order_scratch;
+  std::vector<RayEvidence> evidence;  ///< this thread's table as records, in Morton order
   size_t traversed = 0;
   // The block of the last voxel visited: most steps of a ray stay in it.
   detail::ScanBlockMap<TraversalEntry>::Block* last_block = nullptr;
   uint64_t last_block_key = 0;
+};
+
+/// A local cell's Gaussian, used for map cells that have none yet.
+struct ScanGaussian {
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d inverse;
+  bool valid = false;
 };
 
 /// One map cell to update, in Morton order.

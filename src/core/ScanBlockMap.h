@@ -4,7 +4,8 @@
 // stay in the block of the previous one and need no hash probe at all, and a
 // block's eight entries share one slot. Insert-only; emptied in O(1) per
 // scan by a generation stamp kept in the block key's top 16 bits; capacity
-// is kept from scan to scan.
+// is kept from scan to scan. The slots used in a scan are listed, so reading
+// the table back costs the blocks used, not its capacity.
 
 #include <octomap/OcTreeKey.h>
 
@@ -26,6 +27,7 @@ class ScanBlockMap {
 
   void newScan() {
     blocks_used_ = 0;
+    used_.clear();
     if (++generation_ == (1u << 16)) {
       for (Block& b : slots_) b.tagged = 0;
       generation_ = 1;
@@ -52,6 +54,7 @@ class ScanBlockMap {
         b.tagged = tagged;
         for (V& v : b.entries) v = V{};
         ++blocks_used_;
+        used_.push_back(static_cast<uint32_t>(i));
         return b;
       }
       if (b.tagged == tagged) return b;
@@ -59,15 +62,17 @@ class ScanBlockMap {
     }
   }
 
-  /// f(key, value) for every entry of every block used in this scan.
+  /// f(block key, block) for every block used in this scan, in the order
+  /// of first use.
   template <typename F>
   void forEachBlock(F&& f) const {
-    for (const Block& b : slots_)
-      if ((b.tagged >> 48) == generation_) f(b.tagged & kKeyMask, b);
+    for (const uint32_t i : used_) f(slots_[i].tagged & kKeyMask, slots_[i]);
   }
 
   size_t blocksUsed() const { return blocks_used_; }
-  size_t memoryUsage() const { return slots_.capacity() * sizeof(Block); }
+  size_t memoryUsage() const {
+    return slots_.capacity() * sizeof(Block) + used_.capacity() * sizeof(uint32_t);
+  }
 
  private:
   size_t indexOf(uint64_t key) const {
@@ -86,6 +91,7 @@ class ScanBlockMap {
     allocate(old.size() * 2);
     generation_ = 1;
     blocks_used_ = 0;
+    used_.clear();
     for (const Block& b : old) {
       if ((b.tagged >> 48) != gen) continue;
       Block& nb = block(b.tagged & kKeyMask);
@@ -94,6 +100,7 @@ class ScanBlockMap {
   }
 
   std::vector<Block> slots_;
+  std::vector<uint32_t> used_;  // slots used in this scan
   uint32_t generation_ = 1;
   size_t blocks_used_ = 0;
   size_t mask_ = 0;

@@ -26,7 +26,8 @@ struct ClusteredNdtOcTree::Internals {
   // does not reallocate (not copied with the tree, never saved).
   RayScratch serial_rays;
   tbb::enumerable_thread_specific<RayScratch> thread_rays;
-  std::vector<RayEvidence> evidence, evidence_scratch;
+  std::vector<const std::vector<RayEvidence>*> evidence;  // each casting thread's records
+  std::vector<ScanGaussian> scan_gaussians;
   std::vector<CellUpdate> updates, updates_merged;
   std::vector<std::vector<CellUpdate>> update_parts;
 
