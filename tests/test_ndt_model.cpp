@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <thread>
 
 #include "SyntheticScene.h"
 #include "TempDir.h"
@@ -217,6 +218,84 @@ TEST(LocalNdtGrid, GroupsPointsPerVoxelWithExactMomentsAndLabels) {
     EXPECT_EQ(label_points, c.count);
   }
   EXPECT_EQ(total, 5000u);
+}
+
+// A voxel's points spread over several 16384-point chunks and more labels
+// than a cell keeps inline: counts and label histograms must still be exact,
+// on any runner, and a reused workspace must not leak one scan into the next.
+TEST(LocalNdtGrid, ChunksLabelsAndWorkspaceReuse) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 2.0);
+  octomap::Pointcloud pc;
+  std::vector<uint32_t> labels;
+  std::map<std::tuple<int, int, int>, std::map<uint32_t, uint32_t>> expected;
+  for (int i = 0; i < 60000; ++i) {
+    pc.push_back(static_cast<float>(u(rng) + 5), static_cast<float>(u(rng)), static_cast<float>(u(rng)));
+    const uint32_t label = makeLabel(static_cast<uint16_t>(10 + (i * 7) % 6), 0);  // six labels
+    labels.push_back(label);
+    const auto& p = pc.back();
+    ++expected[{static_cast<int>(std::floor(p.x() / 0.5)), static_cast<int>(std::floor(p.y() / 0.5)),
+                static_cast<int>(std::floor(p.z() / 0.5))}][label];
+  }
+  auto check = [&](const LocalNdtGrid& grid) {
+    ASSERT_EQ(grid.cells.size(), expected.size());
+    EXPECT_EQ(grid.points_used, 60000u);
+    for (size_t i = 1; i < grid.cells.size(); ++i)
+      EXPECT_LT(mortonCode(grid.cells[i - 1].key), mortonCode(grid.cells[i].key));
+    for (const LocalNdtCell& c : grid.cells) {
+      const auto& want = expected.at({c.key[0] - 32768, c.key[1] - 32768, c.key[2] - 32768});
+      ASSERT_EQ(c.labels.size(), want.size());
+      for (size_t k = 0; k < c.labels.size(); ++k) {
+        EXPECT_EQ(c.labels[k].second, want.at(c.labels[k].first));
+        if (k > 0) {
+          EXPECT_GE(c.labels[k - 1].second, c.labels[k].second);  // heaviest first
+        }
+      }
+    }
+  };
+  const LocalNdtGrid serial = buildLocalNdtGrid(pc, labels.data(), octomap::point3d(0, 0, 0), 0.5, {});
+  check(serial);
+  // A runner that really runs in parallel, and one workspace for two scans:
+  // this one, then a one-point scan, then this one again.
+  const ParallelFor threads = [](size_t n, const std::function<void(size_t)>& body) {
+    std::vector<std::thread> pool;
+    for (size_t i = 0; i < n; ++i) pool.emplace_back(body, i);
+    for (std::thread& t : pool) t.join();
+  };
+  LocalGridWorkspace workspace;
+  LocalNdtGrid grid;
+  buildLocalNdtGrid(pc, labels.data(), octomap::point3d(0, 0, 0), 0.5, {}, threads, workspace, grid);
+  check(grid);
+  octomap::Pointcloud one;
+  one.push_back(5.1f, 0.1f, 0.1f);
+  const uint32_t one_label = makeLabel(99, 0);
+  buildLocalNdtGrid(one, &one_label, octomap::point3d(0, 0, 0), 0.5, {}, threads, workspace, grid);
+  ASSERT_EQ(grid.cells.size(), 1u);
+  EXPECT_EQ(grid.cells[0].count, 1u);
+  ASSERT_EQ(grid.cells[0].labels.size(), 1u);
+  EXPECT_EQ(grid.cells[0].labels.front(), std::make_pair(one_label, 1u));
+  buildLocalNdtGrid(pc, labels.data(), octomap::point3d(0, 0, 0), 0.5, {}, threads, workspace, grid);
+  check(grid);
+  for (size_t i = 0; i < grid.cells.size(); ++i) {
+    EXPECT_EQ(grid.cells[i].mean, serial.cells[i].mean);  // bit for bit
+    EXPECT_EQ(grid.cells[i].scatter, serial.cells[i].scatter);
+  }
+}
+
+TEST(LabelPoints, GrowsPastItsInlineEntriesAndMovesOut) {
+  LabelPoints l;
+  EXPECT_TRUE(l.empty());
+  for (uint32_t label = 1; label <= 5; ++label) l.add(label, label);
+  l.add(2, 10);  // an existing label, after the list moved to the heap
+  ASSERT_EQ(l.size(), 5u);
+  l.sortHeaviestFirst();
+  EXPECT_EQ(l.front(), std::make_pair(2u, 12u));
+  EXPECT_EQ(l[1], std::make_pair(5u, 5u));
+  LabelPoints moved = std::move(l);
+  EXPECT_EQ(moved.size(), 5u);
+  EXPECT_TRUE(l.empty());  // NOLINT(bugprone-use-after-move): moving leaves it empty
+  l.add(7, 1);
+  EXPECT_EQ(l.front(), std::make_pair(7u, 1u));
 }
 
 TEST(LocalNdtGrid, RangeLimits) {

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,23 @@ namespace cndt {
 class LabelPoints {
  public:
   using value_type = std::pair<uint32_t, uint32_t>;
+
+  LabelPoints() = default;
+  LabelPoints(const LabelPoints&) = default;
+  LabelPoints& operator=(const LabelPoints&) = default;
+  /// Moving leaves the source empty.
+  LabelPoints(LabelPoints&& o) noexcept : inline_(o.inline_), heap_(std::move(o.heap_)), size_(o.size_) {
+    o.heap_.clear();
+    o.size_ = 0;
+  }
+  LabelPoints& operator=(LabelPoints&& o) noexcept {
+    inline_ = o.inline_;
+    heap_ = std::move(o.heap_);
+    size_ = o.size_;
+    o.heap_.clear();
+    o.size_ = 0;
+    return *this;
+  }
 
   const value_type* begin() const { return heap_.empty() ? inline_.data() : heap_.data(); }
   const value_type* end() const { return begin() + size_; }
@@ -96,6 +114,30 @@ using ParallelFor = std::function<void(size_t n, const std::function<void(size_t
 LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
                                const octomap::point3d& origin, double resolution,
                                const LocalGridLimits& limits, const ParallelFor& parallel);
+
+/// Buffers that a stream of scans reuses, so that building each scan's grid
+/// allocates (and page-faults) nothing once they have grown. One per stream;
+/// not to be shared by concurrent builds.
+class LocalGridWorkspace {
+ public:
+  LocalGridWorkspace();
+  ~LocalGridWorkspace();
+  LocalGridWorkspace(LocalGridWorkspace&&) noexcept;
+  LocalGridWorkspace& operator=(LocalGridWorkspace&&) noexcept;
+
+ private:
+  friend void buildLocalNdtGrid(const octomap::Pointcloud&, const uint32_t*, const octomap::point3d&,
+                                double, const LocalGridLimits&, const ParallelFor&,
+                                LocalGridWorkspace&, LocalNdtGrid&);
+  struct Buffers;
+  std::unique_ptr<Buffers> buffers_;
+};
+
+/// The same into `grid` (its storage reused), with `workspace`'s buffers.
+void buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                       const octomap::point3d& origin, double resolution,
+                       const LocalGridLimits& limits, const ParallelFor& parallel,
+                       LocalGridWorkspace& workspace, LocalNdtGrid& grid);
 
 /// 48-bit Morton code whose 3-bit groups, from the most significant, are the
 /// child indices OctoMap uses from the root down: sorting by it gives

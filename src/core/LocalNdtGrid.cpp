@@ -44,6 +44,19 @@ struct ChunkGrid {
   std::vector<uint32_t> bucket_start;   // by_bucket ranges, one per bucket
   std::vector<uint32_t> by_bucket;      // accumulator indices grouped by bucket
   size_t used = 0, skipped = 0;
+
+  void reset() {
+    index.clear();
+    acc.clear();
+    used = skipped = 0;
+  }
+};
+
+// One Morton range's voxels: each the first piece of it, the later pieces
+// merged into that one.
+struct Bucket {
+  detail::FlatKeyMap<uint32_t> index;
+  std::vector<std::pair<uint64_t, Accumulator*>> voxels;
 };
 
 void accumulateChunk(const octomap::Pointcloud& points, const uint32_t* labels, size_t begin,
@@ -112,6 +125,18 @@ void mergeInto(Accumulator& into, const Accumulator& from) {
 
 }  // namespace
 
+struct LocalGridWorkspace::Buffers {
+  std::vector<ChunkGrid> chunks;
+  std::vector<Bucket> buckets;
+  std::vector<uint64_t> sample;
+  std::vector<size_t> offset;
+};
+
+LocalGridWorkspace::LocalGridWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+LocalGridWorkspace::~LocalGridWorkspace() = default;
+LocalGridWorkspace::LocalGridWorkspace(LocalGridWorkspace&&) noexcept = default;
+LocalGridWorkspace& LocalGridWorkspace::operator=(LocalGridWorkspace&&) noexcept = default;
+
 LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
                                const octomap::point3d& origin, double resolution,
                                const LocalGridLimits& limits) {
@@ -124,31 +149,45 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
 LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
                                const octomap::point3d& origin, double resolution,
                                const LocalGridLimits& limits, const ParallelFor& parallel) {
+  LocalGridWorkspace workspace;
+  LocalNdtGrid grid;
+  buildLocalNdtGrid(points, labels, origin, resolution, limits, parallel, workspace, grid);
+  return grid;
+}
+
+void buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                       const octomap::point3d& origin, double resolution,
+                       const LocalGridLimits& limits, const ParallelFor& parallel,
+                       LocalGridWorkspace& workspace, LocalNdtGrid& grid) {
+  LocalGridWorkspace::Buffers& w = *workspace.buffers_;
   // Fixed chunks of points, accumulated independently; a voxel seen by
   // several chunks is merged in chunk order. The sums are the same whatever
   // runs the chunks, and on how many threads.
   const size_t chunks = (points.size() + kChunkPoints - 1) / kChunkPoints;
-  std::vector<ChunkGrid> parts(chunks);
+  if (w.chunks.size() < chunks) w.chunks.resize(chunks);
+  std::vector<ChunkGrid>& parts = w.chunks;
   parallel(chunks, [&](size_t c) {
-    accumulateChunk(points, labels, c * kChunkPoints, std::min(points.size(), (c + 1) * kChunkPoints),
-                    origin, resolution, limits, parts[c]);
     ChunkGrid& part = parts[c];
+    part.reset();
+    accumulateChunk(points, labels, c * kChunkPoints, std::min(points.size(), (c + 1) * kChunkPoints),
+                    origin, resolution, limits, part);
     part.morton.resize(part.acc.size());
     for (size_t i = 0; i < part.acc.size(); ++i) part.morton[i] = mortonCode(part.acc[i].key);
   });
-  LocalNdtGrid grid;
-  for (const ChunkGrid& p : parts) {
-    grid.points_used += p.used;
-    grid.points_skipped += p.skipped;
+  grid.points_used = grid.points_skipped = 0;
+  for (size_t c = 0; c < chunks; ++c) {
+    grid.points_used += parts[c].used;
+    grid.points_skipped += parts[c].skipped;
   }
 
   // The merge runs in Morton ranges (buckets), each on its own: a voxel has
   // one Morton code, so all its pieces meet in one bucket, and the buckets
   // laid end to end are the cells in Morton order (the order every later
   // step walks). Bucket bounds are quantiles of a sample of the codes.
-  std::vector<uint64_t> sample;
-  for (const ChunkGrid& p : parts)
-    for (size_t i = 0; i < p.morton.size(); i += kSampleStride) sample.push_back(p.morton[i]);
+  std::vector<uint64_t>& sample = w.sample;
+  sample.clear();
+  for (size_t c = 0; c < chunks; ++c)
+    for (size_t i = 0; i < parts[c].morton.size(); i += kSampleStride) sample.push_back(parts[c].morton[i]);
   std::sort(sample.begin(), sample.end());
   const size_t buckets = std::max<size_t>(1, std::min(kMaxBuckets, sample.size() / 8));
   std::vector<uint64_t> bound(buckets - 1);  // bucket b: codes in [bound[b-1], bound[b])
@@ -160,26 +199,31 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
   parallel(chunks, [&](size_t c) {
     ChunkGrid& part = parts[c];
     part.bucket_start.assign(buckets + 1, 0);
-    std::vector<uint32_t> bucket(part.acc.size());
+    part.by_bucket.resize(part.acc.size());
+    // by_bucket holds each accumulator's bucket first, then its place.
     for (size_t i = 0; i < part.acc.size(); ++i) {
-      bucket[i] = static_cast<uint32_t>(bucketOf(part.morton[i]));
-      ++part.bucket_start[bucket[i] + 1];
+      part.by_bucket[i] = static_cast<uint32_t>(bucketOf(part.morton[i]));
+      ++part.bucket_start[part.by_bucket[i] + 1];
     }
     for (size_t b = 0; b < buckets; ++b) part.bucket_start[b + 1] += part.bucket_start[b];
     std::vector<uint32_t> next(part.bucket_start.begin(), part.bucket_start.end() - 1);
-    part.by_bucket.resize(part.acc.size());
-    for (size_t i = 0; i < part.acc.size(); ++i) part.by_bucket[next[bucket[i]]++] = static_cast<uint32_t>(i);
+    std::vector<uint32_t> bucket_of(part.by_bucket.begin(), part.by_bucket.end());
+    for (size_t i = 0; i < part.acc.size(); ++i) part.by_bucket[next[bucket_of[i]]++] = static_cast<uint32_t>(i);
   });
   // Per bucket: merge the pieces of each voxel into its first one, then
   // order the voxels by code (keys are unique, so the order is determined).
-  std::vector<std::vector<std::pair<uint64_t, Accumulator*>>> merged(buckets);
+  if (w.buckets.size() < buckets) w.buckets.resize(buckets);
   parallel(buckets, [&](size_t b) {
+    Bucket& bucket = w.buckets[b];
     size_t pieces = 0;
-    for (const ChunkGrid& p : parts) pieces += p.bucket_start[b + 1] - p.bucket_start[b];
-    std::vector<std::pair<uint64_t, Accumulator*>>& out = merged[b];
+    for (size_t c = 0; c < chunks; ++c) pieces += parts[c].bucket_start[b + 1] - parts[c].bucket_start[b];
+    std::vector<std::pair<uint64_t, Accumulator*>>& out = bucket.voxels;
+    out.clear();
     out.reserve(pieces);
-    detail::FlatKeyMap<uint32_t> index(chunks > 1 ? pieces + 16 : 16);
-    for (ChunkGrid& p : parts) {
+    bucket.index.clear();
+    if (chunks > 1) bucket.index.reserve(pieces);
+    for (size_t c = 0; c < chunks; ++c) {
+      ChunkGrid& p = parts[c];
       for (uint32_t k = p.bucket_start[b]; k < p.bucket_start[b + 1]; ++k) {
         const uint32_t i = p.by_bucket[k];
         Accumulator& a = p.acc[i];
@@ -187,7 +231,7 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
           out.emplace_back(p.morton[i], &a);
           continue;
         }
-        uint32_t& slot = index[detail::packKey(a.key)];
+        uint32_t& slot = bucket.index[detail::packKey(a.key)];
         if (slot == 0) {
           out.emplace_back(p.morton[i], &a);
           slot = static_cast<uint32_t>(out.size());
@@ -199,13 +243,16 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
     std::sort(out.begin(), out.end(),
               [](const auto& l, const auto& r) { return l.first < r.first; });
   });
-  std::vector<size_t> offset(buckets + 1, 0);
-  for (size_t b = 0; b < buckets; ++b) offset[b + 1] = offset[b] + merged[b].size();
+  std::vector<size_t>& offset = w.offset;
+  offset.assign(buckets + 1, 0);
+  for (size_t b = 0; b < buckets; ++b) offset[b + 1] = offset[b] + w.buckets[b].voxels.size();
 
+  // Every cell is overwritten below, so only new slots are initialised.
   grid.cells.resize(offset.back());
   parallel(buckets, [&](size_t b) {
-    for (size_t k = 0; k < merged[b].size(); ++k) {
-      Accumulator& a = *merged[b][k].second;
+    const std::vector<std::pair<uint64_t, Accumulator*>>& voxels = w.buckets[b].voxels;
+    for (size_t k = 0; k < voxels.size(); ++k) {
+      Accumulator& a = *voxels[k].second;
       LocalNdtCell& cell = grid.cells[offset[b] + k];
       cell.key = a.key;
       cell.count = a.count;
@@ -222,7 +269,6 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
       cell.labels.sortHeaviestFirst();
     }
   });
-  return grid;
 }
 
 void LabelPoints::sortHeaviestFirst() {

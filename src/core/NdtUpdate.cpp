@@ -307,8 +307,12 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   });
   std::vector<size_t> offset(parts + 1, 0);
   for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + out[p].size();
-  updates_.clear();
-  detail::reserveWithHeadroom(updates_, offset.back());
+  // Every slot is overwritten, so only slots beyond the last scan's are
+  // initialised (clearing first would write the whole list twice).
+  if (updates_.capacity() < offset.back()) {
+    updates_.clear();
+    detail::reserveWithHeadroom(updates_, offset.back());
+  }
   updates_.resize(offset.back());
   parallelFor(parts, 1, [&](size_t p) {
     std::copy(out[p].begin(), out[p].end(), updates_.begin() + static_cast<std::ptrdiff_t>(offset[p]));
@@ -471,8 +475,17 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
   const unsigned shift = 3u * (tree_depth - 1u - depth);
   for (CellUpdate* it = begin; it != end;) {
     const unsigned child = static_cast<unsigned>((it->morton >> shift) & 7u);
-    CellUpdate* next = it + 1;
-    while (next != end && ((next->morton >> shift) & 7u) == child) ++next;
+    // The range is sorted, so the child's updates end where the child index
+    // changes: a binary search for long ranges (near the root), a scan for
+    // short ones.
+    auto sameChild = [&](const CellUpdate& u) { return ((u.morton >> shift) & 7u) == child; };
+    CellUpdate* next;
+    if (end - it > 64) {
+      next = std::partition_point(it + 1, end, sameChild);
+    } else {
+      next = it + 1;
+      while (next != end && sameChild(*next)) ++next;
+    }
     bool created = false;
     if (!tree_.nodeChildExists(node, child)) {
       if (!tree_.nodeHasChildren(node) && !just_created) {
@@ -567,9 +580,10 @@ void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
   limits.max_range_m = maxrange > 0.0 ? maxrange : model.max_range_m;
   // 1. scan-local NDT grid
   auto t = Clock::now();
-  const LocalNdtGrid grid =
-      buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits,
-                        [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); });
+  LocalNdtGrid& grid = tree_.internals_->grid;
+  buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits,
+                    [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); },
+                    tree_.internals_->grid_workspace, grid);
   stats_.seconds_local_grid = since(t);
   stats_.points_in = points.size();
   stats_.points_used = grid.points_used;

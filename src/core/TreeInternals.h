@@ -24,6 +24,8 @@ struct ClusteredNdtOcTree::Internals {
 
   // Scratch space of the per-scan update, kept so that a stream of scans
   // does not reallocate (not copied with the tree, never saved).
+  LocalNdtGrid grid;  // the scan's local NDT grid
+  LocalGridWorkspace grid_workspace;
   RayScratch serial_rays;
   tbb::enumerable_thread_specific<RayScratch> thread_rays;
   std::vector<const std::vector<RayEvidence>*> evidence;  // each casting thread's records
