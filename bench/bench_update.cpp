@@ -3,8 +3,13 @@
 // and 0.2 m, range 2.5-120 m, in one run. Prints Google Benchmark's table,
 // then the ratios to OcTree that the README and the issues quote.
 //
-//   build/bench/bench_update                  # everything (a few minutes)
+//   build/bench/bench_update                  # everything (about 10 minutes)
 //   build/bench/bench_update --quick          # 0.6 m only
+//
+// Each benchmark is repeated (10 times at 0.6 m, 5 at 0.2 m), all
+// repetitions in random order, and the tables use the fastest repetition of
+// each (Google Benchmark's --benchmark_* flags, given after these, override
+// the order and the output).
 //
 // OcTree is given the points already cut to 2.5-120 m (it has no minimum
 // range); the NDT modes cut them themselves, inside the timed update.
@@ -151,13 +156,16 @@ int memoryChild(int labelled, int structure, double res) {
   return 0;
 }
 
+// Keeps the fastest of the repetitions of each benchmark, by its registered
+// name: noise on a shared machine only ever adds time.
 class CollectingReporter : public benchmark::ConsoleReporter {
  public:
   std::map<std::string, double> ms_per_scan;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      ms_per_scan[r.benchmark_name()] = r.GetAdjustedRealTime() /
-                                        (r.time_unit == benchmark::kMillisecond ? 1.0 : 1e6);
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "min")
+        ms_per_scan[r.run_name.function_name] =
+            r.GetAdjustedRealTime() / (r.time_unit == benchmark::kMillisecond ? 1.0 : 1e6);
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -177,6 +185,13 @@ int main(int argc, char** argv) {
     else
       args.push_back(argv[i]);
   }
+  // Shared machines drift between slow and fast spells that last seconds
+  // to minutes: every benchmark runs several times, the runs of all
+  // benchmarks in random order, and the tables use the fastest run of each
+  // (flags given on the command line come later and win).
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  std::string aggregates = "--benchmark_report_aggregates_only=true";
+  args.insert(args.begin() + 1, {interleave.data(), aggregates.data()});
   int bench_argc = static_cast<int>(args.size());
   benchmark::Initialize(&bench_argc, args.data());
 
@@ -201,6 +216,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("update/" + c.key()).c_str(), runUpdate, c)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(iterations)
+        ->Repetitions(c.res < 0.5 ? 5 : 10)
+        ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
         ->UseRealTime();
   }
   // Memory: each structure built in a fresh process of its own.
@@ -224,11 +241,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   auto ms = [&](const Config& c) {
-    auto it = reporter.ms_per_scan.find("update/" + c.key() + "/iterations:" +
-                                        std::to_string(c.res < 0.5 ? 6 : 18) + "/real_time");
+    auto it = reporter.ms_per_scan.find("update/" + c.key());
     return it == reporter.ms_per_scan.end() ? 0.0 : it->second;
   };
-  std::printf("\n## Per-scan update time (ms) and ratio to OcTree on the same scans\n\n");
+  std::printf("\n## Per-scan update time (ms, fastest repetition) and ratio to OcTree on the same scans\n\n");
   std::printf("| scans | res | structure | threads | ms/scan | / OcTree | / OcTree discretize |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const Config& c : configs) {
@@ -240,6 +256,16 @@ int main(int argc, char** argv) {
                 c.threads, t,
                 c.set == &kitti && base > 0 ? std::to_string(t / base).substr(0, 4).c_str() : "-",
                 base_disc > 0 ? t / base_disc : 0.0);
+  }
+  std::printf("\n## Two threads against one (same scans, fastest repetitions)\n\n");
+  std::printf("| scans | res | structure | 1 thread ms | 2 threads ms | speed-up |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const Config& c : configs) {
+    if (c.threads != 2) continue;
+    const double two = ms(c), one = ms({c.set, c.structure, c.res, 1});
+    std::printf("| %s | %.1f | %s | %.1f | %.1f | %.2f |\n",
+                c.set == &kitti ? "kitti 0-5" : "labelled 0-2", c.res, nameOf(c.structure), one, two,
+                two > 0 ? one / two : 0.0);
   }
   std::printf("\n## Map memory after all scans (fresh process per structure)\n\n");
   std::printf("| scans | res | structure | memoryUsage() MB | / OcTree | resident growth MB | / OcTree |\n");
