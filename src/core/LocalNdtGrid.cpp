@@ -67,6 +67,8 @@ void accumulateChunk(const octomap::Pointcloud& points, const uint32_t* labels, 
   const bool limit_max = limits.max_range_m > 0.0;
   const double max_r2 = limits.max_range_m * limits.max_range_m;
   const double ox = origin.x(), oy = origin.y(), oz = origin.z();
+  uint64_t last_packed = detail::FlatKeyMap<uint32_t>::kEmpty;
+  uint32_t last_slot = 0;
   for (size_t i = begin; i < end; ++i) {
     const octomap::point3d& p = points[i];
     const double x = p.x(), y = p.y(), z = p.z();
@@ -84,13 +86,20 @@ void accumulateChunk(const octomap::Pointcloud& points, const uint32_t* labels, 
       ++out.skipped;
       continue;
     }
-    uint32_t& slot = out.index[detail::packKey(key)];
-    if (slot == 0) {
-      out.acc.emplace_back();
-      out.acc.back().key = key;
-      slot = static_cast<uint32_t>(out.acc.size());  // 1-based: 0 means new
+    // A LiDAR's consecutive points are neighbours along a scan line, mostly
+    // in the same voxel: the last voxel's slot is kept, skipping the probe.
+    const uint64_t packed = detail::packKey(key);
+    if (packed != last_packed) {
+      uint32_t& slot = out.index[packed];
+      if (slot == 0) {
+        out.acc.emplace_back();
+        out.acc.back().key = key;
+        slot = static_cast<uint32_t>(out.acc.size());  // 1-based: 0 means new
+      }
+      last_packed = packed;
+      last_slot = slot;
     }
-    Accumulator& a = out.acc[slot - 1];
+    Accumulator& a = out.acc[last_slot - 1];
     const double dx = x - (key[0] - kCenter + 0.5) * resolution;
     const double dy = y - (key[1] - kCenter + 0.5) * resolution;
     const double dz = z - (key[2] - kCenter + 0.5) * resolution;

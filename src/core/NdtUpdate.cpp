@@ -69,8 +69,9 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   const Eigen::Vector3d origin(origin_pt.x(), origin_pt.y(), origin_pt.z());
   const auto& index = internals.cells;
 
-  // The scan's own Gaussians, for cells the map has no Gaussian of yet: one
-  // slot per local cell, the inverses computed on the tree's threads.
+  // The scan's own Gaussians, for cells the map has no Gaussian of yet (a
+  // ray through a cell with one uses the map's): one slot per local cell,
+  // the inverses computed on the tree's threads.
   std::vector<ScanGaussian>& scan_gaussians = internals.scan_gaussians;
   scan_gaussians.clear();
   detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian
@@ -84,9 +85,11 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
         const LocalNdtCell& c = grid.cells[i];
         ScanGaussian& g = scan_gaussians[i];
         g.mean = c.mean;
-        g.valid = c.count >= model.min_points_for_gaussian &&
-                  regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio,
-                                               g.inverse);
+        g.valid = false;
+        if (c.count < model.min_points_for_gaussian) continue;
+        auto* const* node = index.find(detail::packKey(c.key));
+        if (node && (*node)->payload()->gaussian_valid) continue;
+        g.valid = regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, g.inverse);
       }
     });
     for (size_t i = 0; i < grid.cells.size(); ++i)
