@@ -36,38 +36,6 @@ std::vector<uint32_t> ClusterUpdate::selectUpdates(Keep keep) {
   return all;
 }
 
-void ClusterUpdate::mergeUpdates(const std::vector<CellUpdate>& extra) {
-  std::vector<CellUpdate>& updates = update_.updates_;
-  std::vector<CellUpdate>& merged = tree_.internals_->updates_merged;
-  // extra[k] lands before updates[at[k]]: every block of updates is copied
-  // shifted by the number of extra cells before it.
-  std::vector<size_t> at(extra.size());
-  for (size_t k = 0; k < extra.size(); ++k)
-    at[k] = static_cast<size_t>(
-        std::lower_bound(updates.begin(), updates.end(), extra[k].morton,
-                         [](const CellUpdate& u, uint64_t m) { return u.morton < m; }) -
-        updates.begin());
-  detail::reserveWithHeadroom(merged, updates.size() + extra.size());
-  merged.resize(updates.size() + extra.size());
-  const size_t n = updates.size();
-  const size_t parts = tree_.threads_ <= 1 || n < 4096 ? 1 : 4 * tree_.threads_;
-  update_.parallelFor(parts, 1, [&](size_t p) {
-    const size_t lo = p * n / parts, hi = (p + 1) * n / parts;
-    // Extra cells that go before updates[lo], and those within the block.
-    size_t k = static_cast<size_t>(std::lower_bound(at.begin(), at.end(), lo) - at.begin());
-    for (size_t i = lo; i < hi; ++i) {
-      while (k < at.size() && at[k] == i) {
-        merged[i + k] = extra[k];
-        ++k;
-      }
-      merged[i + k] = updates[i];
-    }
-    if (p + 1 == parts)
-      for (; k < at.size(); ++k) merged[n + k] = extra[k];  // after the last update
-  });
-  updates.swap(merged);
-}
-
 size_t ClusterUpdate::touchedIndex(uint32_t root) {
   auto [it, inserted] = touched_of_root_.emplace(root, touched_.size());
   if (inserted) touched_.push_back(Touched{root});
@@ -187,7 +155,8 @@ void ClusterUpdate::shareEvidence() {
         static_cast<float>(settings_.w_cluster * m.delta * (t.sigma - m.delta * m.S));
   }
   const uint64_t scan = tree_.scan_count_;
-  std::vector<CellUpdate> via_cluster;
+  std::vector<CellUpdate>& via_cluster = tree_.internals_->via_cluster_scratch;
+  via_cluster.clear();
   for (const Touched& t : touched_) {
     ClusterIndex::Cluster& c = clusters.cluster(t.root);
     c.last_scan = scan;
@@ -212,11 +181,11 @@ void ClusterUpdate::shareEvidence() {
       ++update_.stats_.cluster_cells_updated;
     }
   }
-  if (!via_cluster.empty()) {
-    std::sort(via_cluster.begin(), via_cluster.end(),
-              [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
-    mergeUpdates(via_cluster);
-  }
+  // Applied after the scan's own updates, in a second walk of their own
+  // (merging them in would copy the whole update list for a few cells).
+  std::sort(via_cluster.begin(), via_cluster.end(),
+            [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
+  tree_.internals_->via_cluster_updates.swap(via_cluster);
 }
 
 void ClusterUpdate::clearVacatedClusters() {

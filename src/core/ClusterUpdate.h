@@ -55,9 +55,6 @@ class ClusterUpdate {
   /// selects stays serial (and so in a fixed order).
   template <typename Keep>
   std::vector<uint32_t> selectUpdates(Keep keep);
-  /// updates_ merged with `extra` (sorted, keys not in updates_), in Morton
-  /// order, copied in parallel.
-  void mergeUpdates(const std::vector<CellUpdate>& extra);
   size_t touchedIndex(uint32_t root);
   bool matchesCluster(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const;
   double matchingHitLogOdds(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const;

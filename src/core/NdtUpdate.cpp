@@ -511,24 +511,35 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
 }
 
 void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
-  if (updates_.empty()) return;
+  applyList(updates_, grid, clamp);
+  // Cluster members updated through their cluster alone: a second walk.
+  // Their leaves hold payloads, so the first walk pruned none of their
+  // ancestors, and every node both walks touch is settled bottom-up again
+  // here: the tree is the one a single walk over both lists would give.
+  std::vector<CellUpdate>& via = tree_.internals_->via_cluster_updates;
+  applyList(via, grid, clamp);
+  via.clear();
+}
+
+void NdtUpdate::applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& grid, Clamp clamp) {
+  if (list.empty()) return;
   bool created_root = false;
   if (!tree_.root) {
     tree_.root = new ClusteredNdtOcTreeNode();
     ++tree_.tree_size;
     created_root = true;
   }
-  CellUpdate* begin = updates_.data();
-  CellUpdate* end = begin + updates_.size();
+  CellUpdate* begin = list.data();
+  CellUpdate* end = begin + list.size();
   std::vector<ApplyResult> results(1);
-  if (tree_.threads_ <= 1 || updates_.size() < 4096) {
+  if (tree_.threads_ <= 1 || list.size() < 4096) {
     applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0]);
   } else {
     // Disjoint subtrees in parallel; a subtree's nodes are touched by its
     // task only, and what reaches beyond them waits in its ApplyResult.
     std::vector<ApplyTask> tasks;
     std::vector<ClusteredNdtOcTreeNode*> top;
-    const size_t split_size = std::max<size_t>(512, updates_.size() / (16 * tree_.threads_));
+    const size_t split_size = std::max<size_t>(512, list.size() / (16 * tree_.threads_));
     applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0], &tasks,
                 split_size, &top);
     results.resize(tasks.size() + 1);

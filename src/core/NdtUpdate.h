@@ -141,7 +141,9 @@ class NdtUpdate {
     CellUpdate* begin;
     CellUpdate* end;
   };
+  /// Applies updates_, then the cluster step's via-cluster updates.
   void applyUpdates(const LocalNdtGrid& grid, Clamp clamp);
+  void applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& grid, Clamp clamp);
   void applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
                    CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid, Clamp clamp,
                    ApplyResult& r, std::vector<ApplyTask>* split = nullptr, size_t split_size = 0,

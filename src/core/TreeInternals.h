@@ -30,7 +30,10 @@ struct ClusteredNdtOcTree::Internals {
   tbb::enumerable_thread_specific<RayScratch> thread_rays;
   std::vector<const std::vector<RayEvidence>*> evidence;  // each casting thread's records
   std::vector<ScanGaussian> scan_gaussians;
-  std::vector<CellUpdate> updates, updates_merged;
+  std::vector<CellUpdate> updates;
+  /// Members updated only through their cluster (not observed), in Morton
+  /// order; applied after `updates`.
+  std::vector<CellUpdate> via_cluster_updates, via_cluster_scratch;
   std::vector<std::vector<CellUpdate>> update_parts;
 
   /// The task arena of `threads` threads (recreated when the count changes):
