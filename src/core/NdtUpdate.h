@@ -80,26 +80,28 @@ struct ScanGaussian {
   bool valid = false;
 };
 
-/// One map cell to update, in Morton order.
+/// One map cell to update, in Morton order. Laid out in 64 bytes, one
+/// cache line: a scan's list is copied and walked in full.
 struct CellUpdate {
   uint64_t morton = 0;
+  ClusteredNdtOcTreeNode* node = nullptr;  ///< the payload cell before this scan, if any
   octomap::OcTreeKey key;
+  bool via_cluster_only = false;   ///< not observed: updated through its cluster
+  // Set by the cluster step for members (the counts feed the membership
+  // test before the update is applied):
+  bool counts_given = false;
   float hit_log_odds = 0.0f;       ///< n * logit(p_hit) of the local cell ending here
   float decisive_log_odds = 0.0f;  ///< free evidence of decisive passes
   float other_log_odds = 0.0f;     ///< misses and grazing passes
   float shared_log_odds = 0.0f;    ///< w_cluster * delta_i * sum_{j != i} delta_j S_j
   int32_t local_cell = -1;
   uint32_t decisive_rays = 0;
-  ClusteredNdtOcTreeNode* node = nullptr;  ///< the payload cell before this scan, if any
-  bool via_cluster_only = false;   ///< not observed: updated through its cluster
   float own_weight = 1.0f;         ///< w_own for cluster members, 1 elsewhere
-  // Set by the cluster step for members (the counts feed the membership
-  // test before the update is applied):
-  bool counts_given = false;
-  float new_hits = 0.0f, new_passes = 0.0f;
+  float new_hits = 0.0f, new_passes = 0.0f;  ///< with counts_given
 
   float ownLogOdds() const { return hit_log_odds + decisive_log_odds + other_log_odds; }
 };
+static_assert(sizeof(CellUpdate) == 64, "CellUpdate is meant to fill one cache line");
 
 class NdtUpdate {
  public:
