@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   std::vector<unsigned> thread_counts{1u, 2u};
   std::vector<UpdateMode> modes{UpdateMode::NdtOm, UpdateMode::ClusteredNdtOm};
   int rounds_override = 0;
+  int repeat = 3;
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     if (std::strcmp(argv[i], "--quick") == 0) {
@@ -77,19 +78,23 @@ int main(int argc, char** argv) {
       thread_counts = {static_cast<unsigned>(std::atoi(argv[++i]))};
     } else if (std::strcmp(argv[i], "--rounds") == 0 && has_value && std::atoi(argv[i + 1]) > 0) {
       rounds_override = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--repeat") == 0 && has_value && std::atoi(argv[i + 1]) > 0) {
+      repeat = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--mode") == 0 && has_value &&
                (std::strcmp(argv[i + 1], "ndt-om") == 0 || std::strcmp(argv[i + 1], "c-ndt-om") == 0)) {
       modes = {std::strcmp(argv[++i], "ndt-om") == 0 ? UpdateMode::NdtOm : UpdateMode::ClusteredNdtOm};
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--quick] [--threads N] [--mode ndt-om|c-ndt-om] [--rounds R]\n"
+                   "usage: %s [--quick] [--threads N] [--mode ndt-om|c-ndt-om] [--rounds R] [--repeat K]\n"
                    "  Per-step update time (ms per scan) on the labelled KITTI frames 0-2.\n"
                    "  --quick    0.6 m only (default: 0.6 m and 0.2 m)\n"
                    "  --threads  only this thread count (default: 1 and 2; the speed-up\n"
                    "             column is then relative to the first row of each mode)\n"
                    "  --mode     only this mode (default: both)\n"
                    "  --rounds   timed passes over the frames, the fastest is shown\n"
-                   "             (default: 6 at 0.6 m, 3 at 0.2 m)\n",
+                   "             (default: 6 at 0.6 m, 3 at 0.2 m)\n"
+                   "  --repeat   measurements of each case, interleaved with the other\n"
+                   "             cases; the fastest is shown (default: 3)\n",
                    argv[0]);
       return 2;
     }
@@ -97,19 +102,29 @@ int main(int argc, char** argv) {
   std::printf("| res | mode | threads | grid | rays | gather | clusters | apply | total | speed-up |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   const std::vector<double> resolutions = quick ? std::vector<double>{0.6} : std::vector<double>{0.6, 0.2};
+  // Shared machines drift between slow and fast spells longer than one
+  // measurement: every case is measured `repeat` times, the cases of one
+  // resolution interleaved, and the fastest of each is shown.
   for (double res : resolutions) {
     const int rounds = rounds_override > 0 ? rounds_override : res < 0.5 ? 3 : 6;
-    for (UpdateMode mode : modes) {
-      double first = 0.0;
-      for (unsigned threads : thread_counts) {
-        const StageTimes t = measure(mode, res, threads, rounds);
-        if (first == 0.0) first = t.total;
-        std::printf("| %.1f | %s | %u | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n", res,
-                    mode == UpdateMode::NdtOm ? "ndt-om" : "c-ndt-om", threads, t.grid, t.rays,
-                    t.gather, t.clusters, t.apply, t.total, first / t.total);
-        std::fflush(stdout);
+    std::vector<std::pair<UpdateMode, unsigned>> cases;
+    for (UpdateMode mode : modes)
+      for (unsigned threads : thread_counts) cases.emplace_back(mode, threads);
+    std::vector<StageTimes> best(cases.size());
+    for (int r = 0; r < repeat; ++r)
+      for (size_t c = 0; c < cases.size(); ++c) {
+        const StageTimes t = measure(cases[c].first, res, cases[c].second, rounds);
+        if (r == 0 || t.total < best[c].total) best[c] = t;
       }
+    for (size_t c = 0; c < cases.size(); ++c) {
+      const StageTimes& t = best[c];
+      size_t first = c;  // the mode's first thread count
+      while (first > 0 && cases[first - 1].first == cases[c].first) --first;
+      std::printf("| %.1f | %s | %u | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.2f |\n", res,
+                  cases[c].first == UpdateMode::NdtOm ? "ndt-om" : "c-ndt-om", cases[c].second, t.grid,
+                  t.rays, t.gather, t.clusters, t.apply, t.total, best[first].total / t.total);
     }
+    std::fflush(stdout);
   }
   return 0;
 }
