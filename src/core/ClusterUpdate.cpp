@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "RadixSort.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/Membership.h"
 
@@ -22,10 +21,14 @@ ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) con
   return node ? *node : nullptr;
 }
 
+size_t ClusterUpdate::updatePartCount() const {
+  return tree_.threads_ <= 1 || update_.updates_.size() < 4096 ? 1 : 8 * tree_.threads_;
+}
+
 template <typename Keep>
 std::vector<uint32_t> ClusterUpdate::selectUpdates(Keep keep) {
   const size_t n = update_.updates_.size();
-  const size_t parts = tree_.threads_ <= 1 || n < 4096 ? 1 : 8 * tree_.threads_;
+  const size_t parts = updatePartCount();
   std::vector<std::vector<uint32_t>> found(parts);
   update_.parallelFor(parts, 1, [&](size_t p) {
     for (size_t i = p * n / parts; i < (p + 1) * n / parts; ++i)
@@ -247,7 +250,7 @@ void ClusterUpdate::growClusters() {
     return !settings_.instance_aware || c->labels.majorityInstance() == inst;
   };
   const size_t n = updates.size();
-  const size_t part_count = tree_.threads_ <= 1 || n < 4096 ? 1 : 8 * tree_.threads_;
+  const size_t part_count = updatePartCount();
   std::vector<Part> parts(part_count);
   update_.parallelFor(part_count, 1, [&](size_t p) {
     Part& part = parts[p];

@@ -50,6 +50,9 @@ class ClusterUpdate {
     double delta = 0.0;
   };
 
+  /// How many parts a parallel scan over updates_ splits it into (part p:
+  /// indices [p n / parts, (p + 1) n / parts)).
+  size_t updatePartCount() const;
   /// Indices i of updates_ with keep(i), in order: the scan over all of a
   /// scan's updates runs on the tree's threads, the work on the few it
   /// selects stays serial (and so in a fixed order).

@@ -207,16 +207,15 @@ void buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels
   // Each chunk's accumulators by bucket, in chunk order (a counting sort).
   parallel(chunks, [&](size_t c) {
     ChunkGrid& part = parts[c];
+    std::vector<uint32_t> bucket_of(part.acc.size());
     part.bucket_start.assign(buckets + 1, 0);
-    part.by_bucket.resize(part.acc.size());
-    // by_bucket holds each accumulator's bucket first, then its place.
     for (size_t i = 0; i < part.acc.size(); ++i) {
-      part.by_bucket[i] = static_cast<uint32_t>(bucketOf(part.morton[i]));
-      ++part.bucket_start[part.by_bucket[i] + 1];
+      bucket_of[i] = static_cast<uint32_t>(bucketOf(part.morton[i]));
+      ++part.bucket_start[bucket_of[i] + 1];
     }
     for (size_t b = 0; b < buckets; ++b) part.bucket_start[b + 1] += part.bucket_start[b];
     std::vector<uint32_t> next(part.bucket_start.begin(), part.bucket_start.end() - 1);
-    std::vector<uint32_t> bucket_of(part.by_bucket.begin(), part.by_bucket.end());
+    part.by_bucket.resize(part.acc.size());
     for (size_t i = 0; i < part.acc.size(); ++i) part.by_bucket[next[bucket_of[i]]++] = static_cast<uint32_t>(i);
   });
   // Per bucket: merge the pieces of each voxel into its first one, then

@@ -84,7 +84,6 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
       for (size_t i = b * 1024; i < std::min(grid.cells.size(), (b + 1) * 1024); ++i) {
         const LocalNdtCell& c = grid.cells[i];
         ScanGaussian& g = scan_gaussians[i];
-        g.mean = c.mean;
         g.valid = false;
         if (c.count < model.min_points_for_gaussian) continue;
         auto* const* node = index.find(detail::packKey(c.key));
@@ -137,7 +136,7 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
           pass = passEvidence(model, cell->moments.meanVector(),
                               unpackSymmetric(cell->inverse_covariance), origin, dir, length, n);
         else if (rec.scan_gaussian > 0)
-          pass = passEvidence(model, scan_gaussians[rec.scan_gaussian - 1].mean,
+          pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
                               scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
         else {
           entry->miss_points += c.count;  // a payload cell without a valid Gaussian

@@ -42,7 +42,7 @@ struct TraversalEntry {
 /// A traversed voxel that holds a payload or a scan Gaussian.
 struct PassRecord {
   ClusteredNdtOcTreeNode* node = nullptr;  ///< the map cell, if it has a payload
-  int32_t scan_gaussian = 0;               ///< 1-based index of the scan's Gaussian, or 0
+  int32_t scan_gaussian = 0;               ///< 1-based index of the local cell whose Gaussian judges it, or 0
   int64_t pass_fx = 0;                     ///< free evidence of non-decisive passes
   int64_t decisive_fx = 0;                 ///< free evidence of decisive passes (h (1-e) > p_th)
   uint32_t decisive_rays = 0;
@@ -73,9 +73,9 @@ struct RayScratch {
   uint64_t last_block_key = 0;
 };
 
-/// A local cell's Gaussian, used for map cells that have none yet.
+/// The inverse covariance of a local cell (its mean is the cell's), used
+/// for map cells that have no Gaussian yet.
 struct ScanGaussian {
-  Eigen::Vector3d mean;
   Eigen::Matrix3d inverse;
   bool valid = false;
 };

@@ -26,7 +26,6 @@ class ScanBlockMap {
   ScanBlockMap() = default;  // allocates on first use: a map that is only read needs none
 
   void newScan() {
-    blocks_used_ = 0;
     used_.clear();
     if (++generation_ == (1u << 16)) {
       for (Block& b : slots_) b.tagged = 0;
@@ -45,7 +44,7 @@ class ScanBlockMap {
   /// The block of `block_key`, value-initialised on first use in this scan.
   Block& block(uint64_t block_key) {
     if (slots_.empty()) allocate(1u << 12);
-    if ((blocks_used_ + 1) * 4 > slots_.size() * 3) grow();
+    if ((used_.size() + 1) * 4 > slots_.size() * 3) grow();
     const uint64_t tagged = (static_cast<uint64_t>(generation_) << 48) | block_key;
     size_t i = indexOf(block_key);
     for (;;) {
@@ -53,7 +52,6 @@ class ScanBlockMap {
       if ((b.tagged >> 48) != generation_) {
         b.tagged = tagged;
         for (V& v : b.entries) v = V{};
-        ++blocks_used_;
         used_.push_back(static_cast<uint32_t>(i));
         return b;
       }
@@ -69,7 +67,7 @@ class ScanBlockMap {
     for (const uint32_t i : used_) f(slots_[i].tagged & kKeyMask, slots_[i]);
   }
 
-  size_t blocksUsed() const { return blocks_used_; }
+  size_t blocksUsed() const { return used_.size(); }
   size_t memoryUsage() const {
     return slots_.capacity() * sizeof(Block) + used_.capacity() * sizeof(uint32_t);
   }
@@ -90,7 +88,6 @@ class ScanBlockMap {
     const uint64_t gen = generation_;
     allocate(old.size() * 2);
     generation_ = 1;
-    blocks_used_ = 0;
     used_.clear();
     for (const Block& b : old) {
       if ((b.tagged >> 48) != gen) continue;
@@ -102,7 +99,6 @@ class ScanBlockMap {
   std::vector<Block> slots_;
   std::vector<uint32_t> used_;  // slots used in this scan
   uint32_t generation_ = 1;
-  size_t blocks_used_ = 0;
   size_t mask_ = 0;
   unsigned shift_ = 52;
 };
