@@ -12,6 +12,9 @@ cndt_add_module(eval
   Lifelong.cpp
   MapVariant.cpp
   PointAccuracy.cpp
+  PointClassification.cpp
+  RadiusSearch.cpp
+  Scoring.cpp
   Spread.cpp
 )
 # The lifelong metric reads the simulator's ground-truth records (public

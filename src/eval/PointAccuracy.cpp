@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cndt_octomap/SemanticKittiLabels.h"
+#include "cndt_octomap/eval/PointClassification.h"
 
 namespace cndt::eval {
 namespace {
@@ -26,8 +27,7 @@ AccuracyCounts countRange(const ClusteredNdtOcTree& map, const octomap::Pointclo
                  dz = static_cast<double>(p.z()) - origin.z();
     const double r2 = dx * dx + dy * dy + dz * dz;
     if (r2 < min_r2 || r2 > max_r2) continue;
-    const auto* node = map.search(p);
-    const bool kept = node && map.isNodeOccupied(node);
+    const bool kept = isPointKept(map, p);
     if (isMovingClass(cls)) {
       ++c.dynamic_points;
       c.dynamic_removed += !kept;

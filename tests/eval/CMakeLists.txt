@@ -4,7 +4,7 @@ if(NOT TARGET cndt_octomap_eval)
   return()
 endif()
 
-foreach(unit density accuracy lifelong variants)
+foreach(unit density accuracy lifelong variants classification radius_search scoring)
   cndt_add_test(test_eval_${unit} SOURCES test_${unit}.cpp LIBS cndt_octomap_eval)
 endforeach()
 cndt_add_test(test_eval_runners SOURCES test_runners.cpp LIBS cndt_octomap_eval cndt_octomap_io cndt_octomap_sim)

@@ -1,7 +1,10 @@
 #pragma once
-// Static and dynamic accuracy as the DynamicMap Benchmark defines them
-// (Zhang et al. 2023), point-wise: every labelled point of the sequence, in
-// the world frame, is kept if an occupied cell of the map contains it.
+// Static and dynamic accuracy, point-wise, by the cell rule on this
+// project's former ground truth: every labelled point of the sequence, in
+// the world frame, is kept if the map keeps it (isPointKept: an occupied
+// cell contains it). Scoring.h has the DynamicMap Benchmark's own rule
+// (Zhang et al. 2023: an output point within 5 cm, points within 50 m,
+// classes 0 and 1 static) and the cell rule on that ground truth.
 //   SA = kept static points / static points
 //   DA = removed dynamic points / dynamic points
 //   AA = sqrt(SA * DA)
