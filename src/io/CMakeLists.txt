@@ -20,6 +20,7 @@ cndt_add_module(io
   Log2GraphSource.cpp
   PcdHeader.cpp
   PcdSource.cpp
+  PointMask.cpp
   ScanAssembly.cpp
   ScanGraphSource.cpp
   ScanSource.cpp

@@ -7,6 +7,7 @@
 #include "ScanAssembly.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/io/KittiFormat.h"
+#include "cndt_octomap/io/PointMask.h"
 
 namespace cndt::io {
 
@@ -23,6 +24,8 @@ KittiSequence::KittiSequence(const std::string& folder, const SourceOptions& opt
   if (bins.empty()) throw InputError(velodyne.string(), "holds no .bin scans");
 
   const fs::path labels = dir / "labels";
+  if (!options.mask_folder.empty() && !fs::is_directory(options.mask_folder, ec))
+    throw InputError(options.mask_folder, "is not a folder (expected a folder of per-point masks NNNNNN.bin)");
   const bool look_for_labels = options.use_labels && fs::is_directory(labels, ec);
   bool all_numbered = true;
   for (size_t i = 0; i < bins.size(); ++i) {
@@ -39,6 +42,7 @@ KittiSequence::KittiSequence(const std::string& folder, const SourceOptions& opt
         ++labelled_frames_;
       }
     }
+    if (!options.mask_folder.empty()) frame.mask = (fs::path(options.mask_folder) / (stem + ".bin")).string();
     frames_.push_back(std::move(frame));
   }
   // Names that are not frame numbers say nothing about poses.txt lines:
@@ -82,6 +86,8 @@ Scan KittiSequence::read(size_t i) const {
   const auto points = readKittiBin(frame.bin);
   std::vector<uint32_t> labels;
   if (!frame.label.empty()) labels = readKittiLabels(frame.label, static_cast<long long>(points.size()));
+  std::vector<uint8_t> mask;
+  if (!frame.mask.empty()) mask = readPointMask(frame.mask, static_cast<long long>(points.size()));
 
   Eigen::Isometry3d T_world_sensor;
   T_world_sensor.matrix() = T_world_lidar_[i];
@@ -92,6 +98,12 @@ Scan KittiSequence::read(size_t i) const {
     for (size_t k = 0; k < points.size(); ++k)
       detail::addSensorPoint(scan, points[k].x(), points[k].y(), points[k].z(), labels[k]);
   }
+  if (!mask.empty()) {
+    // Aligned with the points kept: non-finite ones were dropped with their entries.
+    scan.mask.reserve(scan.points.size());
+    for (size_t k = 0; k < points.size(); ++k)
+      if (detail::isFinitePoint(points[k].x(), points[k].y(), points[k].z())) scan.mask.push_back(mask[k]);
+  }
   return scan;
 }
 
@@ -101,9 +113,11 @@ std::string KittiSequence::describe() const {
     labels = "labels";
   else if (labelled_frames_ > 0)
     labels = "labels for " + std::to_string(labelled_frames_) + " of them";
+  const std::string masks = frames_.empty() || frames_.front().mask.empty()
+                                ? ""
+                                : "; masks from " + fs::path(frames_.front().mask).parent_path().string();
   return "SemanticKITTI sequence " + folder_ + " (" + std::to_string(frames_.size()) +
-         (frames_.size() == 1 ? " scan, " : " scans, ") + labels +
-         "; " + pose_note_ + ")";
+         (frames_.size() == 1 ? " scan, " : " scans, ") + labels + "; " + pose_note_ + masks + ")";
 }
 
 }  // namespace cndt::io

@@ -53,6 +53,9 @@ std::unique_ptr<ScanSource> openFolder(const std::string& path, const SourceOpti
 
 std::unique_ptr<ScanSource> openScanSource(const std::string& path, const SourceOptions& options) {
   std::error_code ec;
+  if (!options.mask_folder.empty() && !fs::is_directory(fs::path(path) / "velodyne", ec))
+    throw InputError(path, "per-point masks (" + options.mask_folder +
+                               ") are read for SemanticKITTI sequence folders only (with velodyne/)");
   const auto status = fs::status(path, ec);
   if (ec || !fs::exists(status)) throw InputError(path, std::string("does not exist; ") + kAccepted);
   if (fs::is_directory(status)) return openFolder(path, options);

@@ -5,6 +5,7 @@
 //   DIR/labels/NNNNNN.label   optional, per scan (a scan without one has no labels)
 //   DIR/poses.txt             camera pose of frame k on line k
 //   DIR/calib.txt             optional; Tr = velodyne-to-camera (identity if absent)
+//   MASKS/NNNNNN.bin          optional per-point masks (SourceOptions::mask_folder)
 //
 // World pose of scan k: inverse(Tr) * P_k * Tr. Frame numbers come from the
 // file names, so a folder holding only 000964.bin takes line 964 of poses.txt.
@@ -28,8 +29,9 @@ class KittiSequence : public ScanSource {
 
   size_t size() const override { return frames_.size(); }
   /// Scan i (0-based, name order); Scan::index is its frame number. Throws
-  /// InputError for an odd-sized or empty .bin and a label file whose count
-  /// differs from the scan's points.
+  /// InputError for an odd-sized or empty .bin, a label file whose count
+  /// differs from the scan's points, and (with a mask folder) a missing or
+  /// malformed mask or one whose size differs from the scan's points.
   Scan read(size_t i) const override;
   /// True when labels are in use and at least one scan has a label file.
   bool hasLabels() const override { return labelled_frames_ > 0; }
@@ -42,6 +44,7 @@ class KittiSequence : public ScanSource {
   struct Frame {
     std::string bin;
     std::string label;  ///< empty when the scan has no label file (or labels are off)
+    std::string mask;   ///< empty without a mask folder
     size_t number = 0;  ///< frame number from the file name
   };
   std::string folder_;

@@ -20,12 +20,18 @@ struct Scan {
   std::string source;               ///< the file it came from, for messages
   size_t index = 0;                 ///< frame index within its source
   size_t skipped_nonfinite = 0;     ///< NaN/Inf points dropped while reading
+  /// Per-point mask (1: score the point), one per point of `points`; empty
+  /// unless SourceOptions::mask_folder named one.
+  std::vector<uint8_t> mask;
 };
 
 /// How a source's poses and labels are used.
 struct SourceOptions {
   bool use_labels = true;           ///< false: ignore label files/fields
   enum class Pose { FromSource, Identity } pose = Pose::FromSource;
+  /// A folder of per-point masks (PointMask.h) read with every scan into
+  /// Scan::mask; "" for none. SemanticKITTI sequences only.
+  std::string mask_folder;
 };
 
 /// A log of scans, read one at a time (a sequence can be far larger than
