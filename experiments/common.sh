@@ -10,6 +10,10 @@
 #            about 0.6 GB per preset and seed
 #   RESULTS  where CSV, Markdown and PNG files go (experiments/results)
 #   FRAMES   FIRST:LAST[:STEP] passed to `cndt eval --frames` (all scans)
+#   DYNAMIC_SCORING  scoring options of `cndt eval dynamic`; the default is
+#            the definition the published tables were made with (cell rule,
+#            2.5-120 m, classes 0 and 1 left out); "" scores by the DynamicMap
+#            Benchmark's definition (both rules, 50 m, every class)
 
 EXPERIMENTS_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 PROJECT_DIR=$(dirname "$EXPERIMENTS_DIR")
@@ -29,6 +33,7 @@ JOBS=${JOBS:-2}
 WORK=${WORK:-${TMPDIR:-/tmp}/cndt-experiments}
 RESULTS=${RESULTS:-$EXPERIMENTS_DIR/results}
 FRAMES=${FRAMES:-}
+DYNAMIC_SCORING=${DYNAMIC_SCORING---rules cell --score-min-range 2.5 --score-max-range 120 --ignore-classes 0,1}
 mkdir -p "$WORK" "$RESULTS"
 
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
@@ -141,7 +146,9 @@ in_work() {
 run_eval() {
   local kind=$1 name=$2 variants=$3
   shift 3
-  local csv="$RESULTS/$name.csv" key="$kind|$variants|$*|$FRAMES|${RUN_ID:-}"
+  local scoring=()
+  [ "$kind" = dynamic ] && read -ra scoring <<<"$DYNAMIC_SCORING"
+  local csv="$RESULTS/$name.csv" key="$kind|$variants|$*|$FRAMES|${scoring[*]}|${RUN_ID:-}"
   if fresh "$csv" "$key"; then
     log "reusing $csv"
     return
@@ -150,7 +157,7 @@ run_eval() {
   log "cndt eval $kind: $name, $# inputs, variants $variants"
   local common
   mapfile -t common < <(eval_args)
-  in_work "$CNDT" eval "$kind" "$@" --variants "$variants" "${common[@]}" --csv "$csv" >"$RESULTS/$name.md"
+  in_work "$CNDT" eval "$kind" "$@" --variants "$variants" "${common[@]}" "${scoring[@]}" --csv "$csv" >"$RESULTS/$name.md"
   remember "$csv" "$key"
 }
 

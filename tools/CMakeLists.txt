@@ -44,6 +44,10 @@ foreach(pair sim:SimCommand eval:EvalCommand localization:LocalizeCommand)
     target_link_libraries(cndt PRIVATE cndt_octomap_${module})
   endif()
 endforeach()
+# Scoring and cleaning by the final map: the eval module's classification.
+if(TARGET cndt_octomap_eval)
+  target_sources(cndt PRIVATE cndt/ScoreReport.cpp cndt/options/ClassifyOptions.cpp cndt/options/ScoringOptions.cpp)
+endif()
 cndt_set_warnings(cndt)
 # The installed binary finds the libraries installed beside it.
 set_target_properties(cndt PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "cndt_octomap/Errors.h"
+#include "cndt_octomap/eval/RadiusSearch.h"
+#include "cndt_octomap/io/PointMask.h"
 #include "cndt_octomap/io/Scan.h"
 #include "cndt_octomap/sim/GroundTruth.h"
 
@@ -15,9 +17,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::unique_ptr<io::ScanSource> openLabelled(const std::string& path, const RunSettings& settings) {
+std::unique_ptr<io::ScanSource> openLabelled(const std::string& path, const RunSettings& settings,
+                                             const std::string& mask_folder = "") {
   io::SourceOptions options;
   if (settings.identity_pose) options.pose = io::SourceOptions::Pose::Identity;
+  options.mask_folder = mask_folder;
   auto source = io::openScanSource(path, options);
   if (!source->hasLabels())
     throw InputError(path, "has no labels: the evaluation needs SemanticKITTI labels (labels/*.label)");
@@ -30,6 +34,64 @@ std::vector<size_t> selected(const io::ScanSource& source, const std::string& pa
   } catch (const std::invalid_argument& e) {
     throw InputError(path, e.what());
   }
+}
+
+std::string maskFolderFor(const std::string& sequence, const ScoringSettings& s) {
+  switch (s.mask) {
+    case ScoringSettings::Mask::Off: return "";
+    case ScoringSettings::Mask::Folder: return s.mask_folder;
+    case ScoringSettings::Mask::Auto: break;
+  }
+  return io::findDefaultMaskFolder(sequence);
+}
+
+// Both rules' decisions per object, merged by label (objectRemoval sorts them alike).
+std::vector<ObjectScore> objectScores(const GroundTruthCloud& gt, const std::vector<uint8_t>& cell,
+                                      const std::vector<uint8_t>* benchmark) {
+  const auto by_cell = objectRemoval(gt, cell);
+  std::vector<ObjectScore> out;
+  for (const auto& o : by_cell) out.push_back({o.label, o.points, o.removed, 0});
+  if (benchmark) {
+    const auto by_benchmark = objectRemoval(gt, *benchmark);
+    for (size_t i = 0; i < out.size(); ++i) out[i].removed_benchmark = by_benchmark[i].removed;
+  }
+  return out;
+}
+
+// The accuracy pass: every scan classified by the final map, its kept points
+// into the output cloud, its ground-truth points with the cell rule's decision.
+void scoreRun(const ClusteredNdtOcTree& map, const io::ScanSource& source, const std::vector<size_t>& positions,
+              const RunSettings& settings, DynamicRun& run, size_t& done, const ScanCallback& progress) {
+  const ScoringSettings& s = settings.scoring;
+  ClassifySettings classify = s.classify;
+  classify.threads = settings.threads;
+  RadiusSearch output(s.radius_m);
+  GroundTruthCloud gt;
+  std::vector<uint8_t> cell_kept;
+  for (size_t position : positions) {
+    const io::Scan scan = source.read(position);
+    const std::vector<uint8_t> kept = classifyPoints(map, scan.points, classify);
+    for (size_t i = 0; i < kept.size(); ++i)
+      if (kept[i]) {
+        ++run.output_points;
+        if (s.benchmark_rule) output.add(scan.points[i]);
+      }
+    if (!scan.labels.empty())
+      for (size_t i : addGroundTruth(gt, scan.points, scan.labels, scan.origin, scan.mask, s.ground_truth))
+        cell_kept.push_back(kept[i]);
+    if (progress) progress(++done);
+  }
+  run.accuracy = countAccuracy(gt, cell_kept);
+  run.accuracy_measured = true;
+  run.residual_dynamic_cells = residualDynamicCells(map, gt);
+  std::vector<uint8_t> benchmark_kept;
+  if (s.benchmark_rule) {
+    output.build();
+    benchmark_kept = keptByNearbyOutput(output, gt, settings.threads);
+    run.benchmark = countAccuracy(gt, benchmark_kept);
+    run.benchmark_measured = true;
+  }
+  run.objects = objectScores(gt, cell_kept, s.benchmark_rule ? &benchmark_kept : nullptr);
 }
 
 }  // namespace
@@ -86,10 +148,11 @@ void insertScan(ClusteredNdtOcTree& map, const octomap::Pointcloud& points, cons
 
 DynamicRun runDynamicEvaluation(const std::string& sequence, const MapVariant& variant,
                                 const RunSettings& settings, const ScanCallback& progress) {
-  const auto source = openLabelled(sequence, settings);
+  DynamicRun run;
+  if (settings.accuracy) run.mask_folder = maskFolderFor(sequence, settings.scoring);
+  const auto source = openLabelled(sequence, settings, run.mask_folder);
   const std::vector<size_t> positions = selected(*source, sequence, settings.scans);
   auto map = makeMap(variant, settings.resolution_m, settings.threads);
-  DynamicRun run;
   size_t done = 0;
   auto t = Clock::now();
   for (size_t position : positions) {
@@ -102,16 +165,7 @@ DynamicRun runDynamicEvaluation(const std::string& sequence, const MapVariant& v
   run.density = dynamicCellDensity(*map, run.scans);
   if (settings.accuracy) {
     t = Clock::now();
-    AccuracySettings a;
-    a.min_range_m = variant.sensor_model.min_range_m;
-    a.max_range_m = variant.sensor_model.max_range_m;
-    a.threads = settings.threads;
-    for (size_t position : positions) {
-      const io::Scan scan = source->read(position);
-      if (!scan.labels.empty()) run.accuracy += countPointAccuracy(*map, scan.points, scan.labels, scan.origin, a);
-      if (progress) progress(++done);
-    }
-    run.accuracy_measured = true;
+    scoreRun(*map, *source, positions, settings, run, done, progress);
     run.eval_seconds = since(t);
   }
   return run;

@@ -16,6 +16,7 @@ cndt_add_module(io
   FolderListing.cpp
   KittiFormat.cpp
   KittiSequence.cpp
+  KittiTracks.cpp
   LineReader.cpp
   Log2GraphSource.cpp
   PcdHeader.cpp

@@ -2,6 +2,7 @@
 // `lifelong` scenario, through the built binary.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "CliTestSupport.h"
@@ -112,6 +113,44 @@ TEST_F(CliEval, LifelongWritesEveryFile) {
   EXPECT_GT(readCsv(dir_->file("lifelong-objects.csv")).size(), 2u);
   EXPECT_GT(readCsv(dir_->file("lifelong-object-curve.csv")).size(), 2u);
   EXPECT_TRUE(std::filesystem::exists(dir_->file("lifelong-curve-mean.csv")));
+}
+
+TEST_F(CliEval, RealSequenceScoredInsideTheCameraViewByBothRules) {
+  const std::string raw = dataPath("kitti-raw-0005/sequences/00");
+  const std::string masked = dir_->file("masked.csv"), full = dir_->file("full.csv");
+  const std::vector<std::string> common{"eval", "dynamic", raw, "--variants", "ndt-om", "--frames", "0:1", "-q"};
+  auto args = common;
+  args.insert(args.end(), {"--csv", masked, "--per-object"});
+  RunResult r = runCndt(args);
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  for (const char* text : {"SA % (cell)", "AA % (benchmark)", "residual dynamic cells", "Masks of", "within 5 cm",
+                           "moving-car 1, Van (track 0)", "moving-bicyclist 2, Cyclist (track 1)"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  args = common;
+  args.insert(args.end(), {"--csv", full, "--no-mask"});
+  r = runCndt(args);
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(r.out.find("Masks of"), std::string::npos) << r.out;
+  const auto m = readCsv(masked), f = readCsv(full);
+  ASSERT_EQ(m.size(), 2u);
+  ASSERT_EQ(f.size(), 2u);
+  const size_t sp = column(m[0], "static_points");
+  EXPECT_GT(std::stoul(f[1][sp]), 3 * std::stoul(m[1][sp]));
+  EXPECT_EQ(m[1][column(m[0], "mask")], raw + "/fov_mask");
+  const auto objects = readCsv(dir_->file("masked-objects.csv"));
+  EXPECT_EQ(objects.size(), 4u);  // header + van, cyclist, pedestrian
+
+  // Masks that do not fit the scans are input errors naming the file.
+  const std::string bad = dir_->file("bad_masks");
+  std::filesystem::create_directories(bad);
+  for (const char* name : {"000000.bin", "000001.bin"}) writeFile(bad + "/" + name, std::string(10, '\1'));
+  args = common;
+  args.insert(args.end(), {"--mask", bad});
+  r = runCndt(args);
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("bad_masks/000000.bin: holds 10 mask values but the scan has"), std::string::npos) << r.err;
+  args.push_back("--no-mask");
+  EXPECT_EQ(runCndt(args).exit_code, 2);
 }
 
 TEST_F(CliEval, BadArgumentsAreUsageErrors) {

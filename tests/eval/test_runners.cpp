@@ -9,6 +9,7 @@
 #include "TempDir.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/Experiments.h"
+#include "cndt_octomap/eval/PointAccuracy.h"
 #include "cndt_octomap/io/Scan.h"
 #include "cndt_octomap/sim/Scenario.h"
 
@@ -54,6 +55,76 @@ TEST_F(Runners, DynamicRunIsTheMapInsertScanBuilds) {
   EXPECT_GT(run.accuracy.static_points, 1000u);
   EXPECT_GT(run.accuracy.dynamic_points, 10u);  // the moving car and the walker
   EXPECT_GT(run.accuracy.staticAccuracy(), 0.5);
+}
+
+// The former definition (cell rule, 2.5-120 m, classes 0 and 1 left out)
+// gives what countPointAccuracy gives: the published tables stay comparable.
+TEST_F(Runners, FormerDefinitionGivesTheFormerFigures) {
+  const eval::MapVariant v = eval::parseMapVariant("ndt-om");
+  eval::RunSettings settings;
+  settings.scoring.ground_truth = {2.5, 120.0, {0, 1}};
+  settings.scoring.benchmark_rule = false;
+  const eval::DynamicRun run = eval::runDynamicEvaluation(path("tiny/sequences/00"), v, settings);
+  EXPECT_FALSE(run.benchmark_measured);
+  const auto source = io::openScanSource(path("tiny/sequences/00"));
+  auto map = eval::makeMap(v, settings.resolution_m, 1);
+  for (size_t i = 0; i < source->size(); ++i) {
+    const io::Scan s = source->read(i);
+    eval::insertScan(*map, s.points, s.labels, s.origin);
+  }
+  eval::AccuracyCounts former;
+  for (size_t i = 0; i < source->size(); ++i) {
+    const io::Scan s = source->read(i);
+    former += eval::countPointAccuracy(*map, s.points, s.labels, s.origin);
+  }
+  EXPECT_EQ(run.accuracy.static_points, former.static_points);
+  EXPECT_EQ(run.accuracy.static_kept, former.static_kept);
+  EXPECT_EQ(run.accuracy.dynamic_points, former.dynamic_points);
+  EXPECT_EQ(run.accuracy.dynamic_removed, former.dynamic_removed);
+}
+
+// The ground truth is a subset of the input, so the benchmark's rule keeps
+// every point the cell rule keeps, and perhaps more.
+TEST_F(Runners, BenchmarkRuleKeepsWhatTheCellRuleKeeps) {
+  const eval::DynamicRun run =
+      eval::runDynamicEvaluation(path("tiny/sequences/00"), eval::parseMapVariant("c-ndt-om"), eval::RunSettings{});
+  ASSERT_TRUE(run.benchmark_measured);
+  EXPECT_EQ(run.benchmark.static_points, run.accuracy.static_points);
+  EXPECT_GE(run.benchmark.static_kept, run.accuracy.static_kept);
+  EXPECT_LE(run.benchmark.dynamic_removed, run.accuracy.dynamic_removed);
+  EXPECT_GT(run.output_points, run.accuracy.static_kept / 2);
+  ASSERT_FALSE(run.objects.empty());
+  size_t points = 0, removed = 0;
+  for (const auto& o : run.objects) {
+    points += o.points;
+    removed += o.removed_cell;
+    EXPECT_LE(o.removed_benchmark, o.removed_cell);
+  }
+  EXPECT_EQ(points, run.accuracy.dynamic_points);
+  EXPECT_EQ(removed, run.accuracy.dynamic_removed);
+  EXPECT_TRUE(run.mask_folder.empty());
+}
+
+// kitti-raw-0005: the camera-view mask beside velodyne/ is found and
+// restricts the ground truth; the objects are the KITTI tracks (+1).
+TEST_F(Runners, RealSequenceIsScoredInsideItsMask) {
+  const std::string raw = dataPath("kitti-raw-0005/sequences/00");
+  eval::RunSettings settings;
+  settings.scans.last = 1;
+  settings.threads = 2;
+  const eval::MapVariant v = eval::parseMapVariant("ndt-om");
+  const eval::DynamicRun masked = eval::runDynamicEvaluation(raw, v, settings);
+  EXPECT_EQ(masked.mask_folder, raw + "/fov_mask");
+  settings.scoring.mask = eval::ScoringSettings::Mask::Off;
+  const eval::DynamicRun full = eval::runDynamicEvaluation(raw, v, settings);
+  EXPECT_TRUE(full.mask_folder.empty());
+  EXPECT_EQ(masked.density.occupied_cells, full.density.occupied_cells);  // the map is the same
+  EXPECT_GT(full.accuracy.static_points, 3 * masked.accuracy.static_points);
+  EXPECT_GT(masked.accuracy.static_points, 10000u);
+  EXPECT_GT(masked.accuracy.dynamic_points, 1000u);
+  std::vector<uint16_t> instances;
+  for (const auto& o : masked.objects) instances.push_back(static_cast<uint16_t>(o.label >> 16));
+  EXPECT_EQ(instances, (std::vector<uint16_t>{1, 2, 3}));  // van, cyclist, pedestrian
 }
 
 TEST_F(Runners, ClusteredModeWithoutClusteringIsNdtOm) {

@@ -10,6 +10,7 @@
 #include "TempDir.h"
 #include "cndt_octomap/io/KittiFormat.h"
 #include "cndt_octomap/io/KittiSequence.h"
+#include "cndt_octomap/io/KittiTracks.h"
 #include "cndt_octomap/io/PointMask.h"
 
 namespace cndt::io {
@@ -110,6 +111,20 @@ TEST(PointMask, MalformedMasksNameTheFile) {
   EXPECT_TRUE(throwsInputError([&] { openScanSource(test::dataPath("pcd"), s.options()); }, "pcd",
                                "SemanticKITTI sequence folders only"));
   EXPECT_EQ(findDefaultMaskFolder(test::dataPath("semantickitti/sequences/00")), "");
+}
+
+// tracks.csv beside the same sequence names its objects (instance = track id + 1).
+TEST(TrackNames, RealTracksAndMalformedFiles) {
+  const auto names = readTrackNames(kRaw + "/tracks.csv");
+  ASSERT_EQ(names.size(), 4u);
+  EXPECT_EQ(names.at(1), "Van (track 0)");
+  EXPECT_EQ(names.at(2), "Cyclist (track 1)");
+  EXPECT_EQ(names.at(4), "Van (track 3)");
+  const test::TempDir dir;
+  test::writeFile(dir.file("a.csv"), "id,type\n0,Van\n");
+  EXPECT_TRUE(throwsInputError([&] { readTrackNames(dir.file("a.csv")); }, "a.csv", "lacks a track_id"));
+  test::writeFile(dir.file("b.csv"), "track_id,kitti_type\nx,Van\n");
+  EXPECT_TRUE(throwsInputError([&] { readTrackNames(dir.file("b.csv")); }, "b.csv", "line 2"));
 }
 
 }  // namespace

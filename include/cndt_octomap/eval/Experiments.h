@@ -22,6 +22,8 @@
 #include "cndt_octomap/eval/Lifelong.h"
 #include "cndt_octomap/eval/MapVariant.h"
 #include "cndt_octomap/eval/PointAccuracy.h"
+#include "cndt_octomap/eval/PointClassification.h"
+#include "cndt_octomap/eval/Scoring.h"
 
 namespace cndt::eval {
 
@@ -36,6 +38,19 @@ struct ScanSelection {
   std::vector<size_t> positions(size_t scan_count) const;
 };
 
+/// How a dynamic run scores the final map (Scoring.h): one ground truth,
+/// the cell rule always, the benchmark's 5 cm rule unless switched off.
+struct ScoringSettings {
+  GroundTruthRule ground_truth;  ///< the benchmark's by default: 0-50 m, every class
+  bool benchmark_rule = true;    ///< the 5 cm rule (holds every kept point in memory)
+  double radius_m = 0.05;        ///< its distance to the nearest output point (m)
+  ClassifySettings classify;     ///< the keep/remove decision (its threads come from RunSettings)
+  /// Per-point masks: score only where 1. Auto takes SEQUENCE/fov_mask when
+  /// the sequence has one; Folder takes mask_folder.
+  enum class Mask { Auto, Off, Folder } mask = Mask::Auto;
+  std::string mask_folder;
+};
+
 struct RunSettings {
   double resolution_m = 0.6;  ///< edge of the finest cell (m)
   unsigned threads = 1;       ///< threads of the map update and the point look-ups
@@ -45,6 +60,7 @@ struct RunSettings {
   /// false: the poses of the source.
   bool identity_pose = false;
   LifelongSettings lifelong;
+  ScoringSettings scoring;  ///< dynamic runs
 };
 
 /// A new empty map set up for the variant.
@@ -62,18 +78,36 @@ void insertScan(ClusteredNdtOcTree& map, const octomap::Pointcloud& points, cons
 /// done so far within the run.
 using ScanCallback = std::function<void(size_t done)>;
 
+/// One dynamic object's removal under both rules.
+struct ObjectScore {
+  uint32_t label = 0;             ///< class | instance << 16
+  size_t points = 0;              ///< its dynamic ground-truth points
+  size_t removed_cell = 0;        ///< removed by the cell rule
+  size_t removed_benchmark = 0;   ///< removed by the benchmark rule (0 when not measured)
+};
+
 struct DynamicRun {
   size_t scans = 0;             ///< scans inserted
   DensityResult density;
   bool accuracy_measured = false;
-  AccuracyCounts accuracy;
+  AccuracyCounts accuracy;      ///< the cell rule
+  bool benchmark_measured = false;
+  AccuracyCounts benchmark;     ///< the benchmark's 5 cm rule
+  size_t residual_dynamic_cells = 0;
+  std::vector<ObjectScore> objects;  ///< per dynamic object, by instance then class
+  std::string mask_folder;      ///< the masks the ground truth was restricted to ("" none)
+  size_t output_points = 0;     ///< points the final map keeps, over the scans
   double map_seconds = 0.0;     ///< building the map
   double eval_seconds = 0.0;    ///< the SA/DA pass
 };
 
 /// Builds the variant's map of `sequence` and measures dynamic-cell density
-/// and (settings.accuracy) SA/DA over the same scans. Throws
-/// cndt::InputError for unreadable input or a sequence without labels.
+/// and (settings.accuracy) over the same scans: each scan's points are
+/// classified by the final map (classifyPoints); the kept ones form the
+/// output cloud; the ground truth (settings.scoring) is scored by the cell
+/// rule and the benchmark rule, with residual dynamic cells and per-object
+/// removal. Throws cndt::InputError for unreadable input, a sequence
+/// without labels, or a mask folder that does not fit it.
 DynamicRun runDynamicEvaluation(const std::string& sequence, const MapVariant& variant,
                                 const RunSettings& settings, const ScanCallback& progress = {});
 

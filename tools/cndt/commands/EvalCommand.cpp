@@ -24,12 +24,14 @@
 #include "Interrupt.h"
 #include "OutputPath.h"
 #include "Progress.h"
+#include "ScoreReport.h"
 #include "cndt_octomap/AtomicFile.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/Experiments.h"
 #include "cndt_octomap/eval/Spread.h"
 #include "cndt_octomap/io/Scan.h"
 #include "options/ClusteringOptions.h"
+#include "options/ScoringOptions.h"
 #include "options/SensorModelOptions.h"
 #include "options/ThreadOptions.h"
 
@@ -55,6 +57,7 @@ struct DynamicArguments {
   CommonArguments common;
   std::vector<std::string> inputs;
   bool no_accuracy = false;
+  ScoringOptions scoring;
 };
 
 struct LifelongArguments {
@@ -276,11 +279,24 @@ void checkCsvOutputs(const std::string& csv, const std::vector<std::string>& suf
 
 // ---- cndt eval dynamic ------------------------------------------------------------
 
+// Under the table: what was scored and how, and the per-object rows.
+void printScoringNotes(std::ostream& out, const DynamicArguments& a, const eval::RunSettings& settings,
+                       const std::vector<eval::DynamicRun>& results) {
+  out << "\n" << a.scoring.describe(settings.scoring) << "\n";
+  const size_t per_input = results.size() / std::max<size_t>(1, a.inputs.size());
+  for (size_t in = 0; in < a.inputs.size(); ++in)
+    if (!results[in * per_input].mask_folder.empty())
+      out << "Masks of " << a.inputs[in] << ": " << results[in * per_input].mask_folder << "\n";
+  if (a.scoring.perObject()) printObjectTable(out, a.inputs, parseVariants(a.common), results);
+}
+
 int runDynamic(const DynamicArguments& a) {
-  checkCsvOutputs(a.common.csv, {"-summary.csv"});
+  checkCsvOutputs(a.common.csv, {"-summary.csv", "-objects.csv"});
   const std::vector<eval::MapVariant> variants = parseVariants(a.common);
   eval::RunSettings settings = runSettings(a.common);
   settings.accuracy = !a.no_accuracy;
+  settings.scoring = a.scoring.settings();
+  const std::vector<ScoreColumn> score_columns = scoreColumns(settings.scoring.benchmark_rule);
   std::vector<size_t> scans;
   for (const auto& in : a.inputs) scans.push_back(countScans(in, settings));
 
@@ -305,7 +321,8 @@ int runDynamic(const DynamicArguments& a) {
   std::ostringstream rows, summary;
   rows << "input," << kVariantColumns
        << ",scans,occupied_cells,dynamic_cells,density,static_points,static_kept,dynamic_points,dynamic_removed,"
-          "sa,da,aa,map_seconds,eval_seconds\n";
+          "sa,da,aa,map_seconds,eval_seconds,"
+       << scoreCountsCsvHeader() << "\n";
   for (size_t i = 0; i < runs; ++i) {
     const auto& r = results[i];
     const auto& v = variants[i % variants.size()];
@@ -317,14 +334,21 @@ int runDynamic(const DynamicArguments& a) {
            << num(r.accuracy.dynamicAccuracy()) << ',' << num(r.accuracy.associatedAccuracy()) << ',';
     else
       rows << ",,,,,,,";
-    rows << num(r.map_seconds) << ',' << num(r.eval_seconds) << '\n';
+    rows << num(r.map_seconds) << ',' << num(r.eval_seconds) << ',' << scoreCountsCsv(r) << '\n';
   }
   summary << "variant,runs,density_mean,density_sd,density_min,density_max,dynamic_cells_mean,sa_mean,sa_sd,"
-             "da_mean,da_sd,aa_mean,aa_sd\n";
+             "da_mean,da_sd,aa_mean,aa_sd";
+  for (const auto& c : score_columns)
+    if (c.csv != "sa" && c.csv != "da" && c.csv != "aa") summary << ',' << c.csv << "_mean," << c.csv << "_sd";
+  summary << '\n';
   std::ostream& out = std::cout;
-  out << "| variant | runs | scans | occupied cells | dynamic cells | density (cells/scan) |"
-      << (settings.accuracy ? " SA % | DA % | AA % |" : "") << "\n";
-  out << "|---|---:|---:|---:|---:|---:|" << (settings.accuracy ? "---:|---:|---:|" : "") << "\n";
+  out << "| variant | runs | scans | occupied cells | dynamic cells | density (cells/scan) |";
+  if (settings.accuracy)
+    for (const auto& c : score_columns) out << ' ' << c.header << " |";
+  out << "\n|---|---:|---:|---:|---:|---:|";
+  if (settings.accuracy)
+    for (size_t c = 0; c < score_columns.size(); ++c) out << "---:|";
+  out << "\n";
   for (size_t v = 0; v < variants.size(); ++v) {
     std::vector<double> density, dyn, occ, sa, da, aa, nscans;
     for (size_t in = 0; in < a.inputs.size(); ++in) {
@@ -341,21 +365,38 @@ int runDynamic(const DynamicArguments& a) {
                sda = eval::spreadOf(da), saa = eval::spreadOf(aa);
     out << "| " << variants[v].name << " | " << a.inputs.size() << " | " << meanSd(eval::spreadOf(nscans), 0)
         << " | " << meanSd(eval::spreadOf(occ), 0) << " | " << meanSd(sdyn, 0) << " | " << meanSd(sd, 3) << " |";
-    if (settings.accuracy) out << ' ' << meanSd(ssa, 2) << " | " << meanSd(sda, 2) << " | " << meanSd(saa, 2) << " |";
+    std::vector<eval::Spread> score_spreads;
+    for (const auto& c : score_columns) {
+      std::vector<double> values;
+      for (size_t in = 0; in < a.inputs.size(); ++in) values.push_back(c.value(results[in * variants.size() + v]));
+      score_spreads.push_back(eval::spreadOf(values));
+      if (settings.accuracy) out << ' ' << meanSd(score_spreads.back(), c.digits) << " |";
+    }
     out << "\n";
     summary << csvField(variants[v].name) << ',' << a.inputs.size() << ',' << num(sd.mean) << ',' << num(sd.sd)
             << ',' << num(sd.min) << ',' << num(sd.max) << ',' << num(sdyn.mean) << ',';
     if (settings.accuracy)
       summary << num(ssa.mean) << ',' << num(ssa.sd) << ',' << num(sda.mean) << ',' << num(sda.sd) << ','
-              << num(saa.mean) << ',' << num(saa.sd) << '\n';
+              << num(saa.mean) << ',' << num(saa.sd);
     else
-      summary << ",,,,,\n";
+      summary << ",,,,,";
+    for (size_t c = 0; c < score_columns.size(); ++c) {
+      const std::string& name = score_columns[c].csv;
+      if (name == "sa" || name == "da" || name == "aa") continue;
+      if (settings.accuracy)
+        summary << ',' << num(score_spreads[c].mean) << ',' << num(score_spreads[c].sd);
+      else
+        summary << ",,";
+    }
+    summary << '\n';
   }
   if (a.inputs.size() > 1) out << "\nmean ± sd over " << a.inputs.size() << " inputs\n";
+  if (settings.accuracy) printScoringNotes(out, a, settings, results);
   out.flush();
   if (!a.common.csv.empty()) {
     writeText(a.common.csv, rows.str());
     writeText(sibling(a.common.csv, "-summary.csv"), summary.str());
+    if (settings.accuracy) writeText(sibling(a.common.csv, "-objects.csv"), objectCsv(a.inputs, variants, results));
   }
   return kExitOk;
 }
@@ -578,12 +619,18 @@ CommandRunner setupEval(CLI::App& app) {
       ->type_name("PATH");
   dyn->add_flag("--no-accuracy", d->no_accuracy, "Density only: skip the SA/DA pass (a second read of every scan)");
   addCommonOptions(*dyn, d->common);
+  d->scoring.addTo(*dyn);
   dyn->footer(
-      "Density: occupied cells whose majority label is a moving class (252-259) / scans. SA: labelled static "
-      "points (all classes but 0, 1 and 252-259) inside an occupied cell / static points; DA: moving-class points "
-      "not inside an occupied cell / moving-class points; AA = sqrt(SA*DA); points outside the sensor model's "
-      "range limits are not counted. --csv FILE writes one row per run (input x variant) and FILE-summary.csv "
-      "with one row per variant.\n"
+      "Density: occupied cells whose majority label is a moving class (252-259) / scans. Every point of the "
+      "scans is then kept or removed by the final map (as `cndt clean` does). Ground truth (the DynamicMap "
+      "Benchmark's by default): the points within --score-max-range of their scan's sensor, inside the mask "
+      "(SEQUENCE/fov_mask when present), every class; dynamic = 252-259, static = the rest. SA = kept static / "
+      "static, DA = removed dynamic / dynamic, AA = sqrt(SA*DA), by two rules: cell (a point is kept when its own "
+      "cell keeps it) and benchmark (kept when a kept point lies within --radius, 5 cm). Residual dynamic cells: "
+      "occupied cells that hold dynamic ground-truth points and no static one. --csv FILE writes one row per run "
+      "(input x variant), FILE-summary.csv with one row per variant and FILE-objects.csv with one row per dynamic "
+      "object (instance) and run. The former definition of this command (2.5-120 m, classes 0 and 1 left out, "
+      "cell rule): --score-min-range 2.5 --score-max-range 120 --ignore-classes 0,1 --rules cell.\n"
       "Example: cndt eval dynamic sim/sequences/00 --variants ndt-om,c-ndt-om --csv density.csv");
 
   auto l = std::make_shared<LifelongArguments>();
