@@ -7,7 +7,9 @@ if(NOT TARGET cndt_octomap_io OR NOT TARGET cndt_octomap_sim)
   return()
 endif()
 cndt_add_module(eval
+  BenchmarkScore.cpp
   DynamicDensity.cpp
+  DynamicMapExport.cpp
   Experiments.cpp
   Lifelong.cpp
   MapVariant.cpp

@@ -19,8 +19,10 @@ cndt_add_module(io
   KittiTracks.cpp
   LineReader.cpp
   Log2GraphSource.cpp
+  PcdFields.cpp
   PcdHeader.cpp
   PcdSource.cpp
+  PointCloudPcd.cpp
   PointMask.cpp
   ScanAssembly.cpp
   ScanGraphSource.cpp

@@ -45,7 +45,7 @@ uint64_t PcdHeader::valuesPerPoint() const {
   return total;
 }
 
-PcdHeader readPcdHeader(const std::string& path, uint64_t file_size) {
+PcdHeader readPcdHeader(const std::string& path, uint64_t file_size, bool allow_empty) {
   auto in = openForReading(path);
   std::string head(static_cast<size_t>(std::min<uint64_t>(file_size, kMaxHeaderBytes)), '\0');
   readExactly(in, head.data(), head.size(), path, "the header");
@@ -152,7 +152,10 @@ PcdHeader readPcdHeader(const std::string& path, uint64_t file_size) {
   if (h.width > 0 && h.height != h.points / h.width)
     throw InputError(path, "PCD header: WIDTH x HEIGHT is not POINTS");
   if (h.width * h.height != h.points) throw InputError(path, "PCD header: WIDTH x HEIGHT is not POINTS");
-  if (h.points == 0) throw InputError(path, "contains no points");
+  if (h.points == 0) {
+    if (allow_empty) return h;
+    throw InputError(path, "contains no points");
+  }
   const uint64_t point_bytes = h.bytesPerPoint();
   if (point_bytes == 0) throw InputError(path, "PCD header describes points of 0 bytes");
 

@@ -33,8 +33,9 @@ struct PcdHeader {
 ///                      header, and is at most 100x the compressed size (LZF
 ///                      cannot do better than about 88:1)
 ///   ascii:             at least 2 bytes (a digit and a separator) per value
-/// Throws InputError for anything else, and for a header with no points.
-PcdHeader readPcdHeader(const std::string& path, uint64_t file_size);
+/// Throws InputError for anything else, and for a header with no points
+/// unless `allow_empty` (a cleaned cloud may hold none).
+PcdHeader readPcdHeader(const std::string& path, uint64_t file_size, bool allow_empty = false);
 
 /// For DATA ascii: every non-blank row holds exactly valuesPerPoint()
 /// numbers and there are exactly `points` rows. PCL accepts a last row with

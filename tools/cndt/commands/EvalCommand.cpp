@@ -21,6 +21,7 @@
 
 #include "Command.h"
 #include "Console.h"
+#include "EvalSubcommands.h"
 #include "Interrupt.h"
 #include "OutputPath.h"
 #include "Progress.h"
@@ -606,7 +607,7 @@ int runLifelong(const LifelongArguments& a) {
 CommandRunner setupEval(CLI::App& app) {
   app.require_subcommand(1);
   app.footer(
-      "Run `cndt eval dynamic --help` or `cndt eval lifelong --help`. The scripts in experiments/ run every "
+      "Run `cndt eval dynamic --help`, `cndt eval lifelong --help` or `cndt eval benchmark --help`. The scripts in experiments/ run every "
       "experiment of the paper on simulated data (experiments/run_all.sh) or on a SemanticKITTI sequence.");
 
   auto d = std::make_shared<DynamicArguments>();
@@ -668,9 +669,12 @@ CommandRunner setupEval(CLI::App& app) {
       "Example: cndt sim --preset lifelong -o sim && cndt eval lifelong sim --variants ndt-om,c-ndt-om "
       "--eta 0.5 --csv lifelong.csv");
 
-  return [d, l, dyn, life]() -> int {
+  const CommandRunner benchmark = addBenchmarkSubcommand(app);
+
+  return [d, l, dyn, life, benchmark]() -> int {
     if (dyn->parsed()) return runDynamic(*d);
     if (life->parsed()) return runLifelong(*l);
+    if (const int code = benchmark(); code >= 0) return code;
     return kExitUsage;
   };
 }
