@@ -47,7 +47,7 @@ endforeach()
 # Scoring and cleaning by the final map: the eval module's classification.
 if(TARGET cndt_octomap_eval)
   target_sources(cndt PRIVATE cndt/ScoreReport.cpp cndt/options/ClassifyOptions.cpp cndt/options/ScoringOptions.cpp
-    cndt/commands/ConvertCommand.cpp cndt/commands/EvalBenchmark.cpp)
+    cndt/commands/CleanCommand.cpp cndt/commands/ConvertCommand.cpp cndt/commands/EvalBenchmark.cpp)
 endif()
 cndt_set_warnings(cndt)
 # The installed binary finds the libraries installed beside it.

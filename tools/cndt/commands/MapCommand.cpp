@@ -14,6 +14,7 @@
 #include "Command.h"
 #include "Console.h"
 #include "Interrupt.h"
+#include "MapBuild.h"
 #include "MapStatistics.h"
 #include "OutputPath.h"
 #include "Progress.h"
@@ -27,43 +28,6 @@
 
 namespace cndt::cli {
 namespace {
-
-struct MapArguments {
-  std::vector<std::string> inputs;
-  std::string output;
-  std::string update;
-  std::string mode = toString(UpdateMode::ClusteredNdtOm);
-  double resolution_m = 0.6;
-  std::string pose = "source";
-  bool no_labels = false;
-  bool quiet = false;
-  CLI::Option* mode_option = nullptr;
-  CLI::Option* resolution_option = nullptr;
-  SensorModelOptions sensor;
-  ClusteringOptions clustering;
-  ThreadOptions threads;
-  FrameRangeOption frames;
-};
-
-struct Input {
-  std::string path;
-  std::unique_ptr<io::ScanSource> source;
-  std::vector<size_t> positions;  // the scans to insert
-  // What reading found, for the warnings at the end.
-  size_t nonfinite_points = 0;
-  size_t scans_with_nonfinite = 0;
-  std::string first_nonfinite_file;
-};
-
-struct Totals {
-  size_t scans_inserted = 0;
-  size_t scans_empty = 0;  // no finite point left: skipped
-  size_t points_read = 0;
-  size_t points_used = 0;
-  size_t points_out_of_range = 0;  // also outside the key space
-  size_t points_nonfinite = 0;
-  double update_s = 0.0;
-};
 
 // ---- step 1: the tree ---------------------------------------------------------
 
@@ -224,6 +188,35 @@ void printSummary(const MapArguments& a, const ClusteredNdtOcTree& tree, const s
   out.flush();
 }
 
+// ---- step 4: every scan of every input, in order ------------------------------------
+
+bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet) {
+  size_t total = 0;
+  for (const Input& in : inputs) total += in.positions.size();
+  installInterruptHandler();
+  ScanProgress progress(total, ScanProgress::styleFor(quiet), "map");
+  size_t done = 0;
+  for (Input& in : inputs) {
+    for (size_t position : in.positions) {
+      if (interruptRequested()) {
+        progress.finish();
+        printError("interrupted after " + std::to_string(done) + " of " + std::to_string(total) +
+                   " scans; nothing written");
+        return false;
+      }
+      insertScan(tree, in, in.source->read(position), totals);
+      progress.update(++done);
+    }
+  }
+  progress.finish();
+  for (const Input& in : inputs)
+    if (in.nonfinite_points > 0)
+      printWarning(in.path + ": skipped " + std::to_string(in.nonfinite_points) + " NaN/Inf points in " +
+                   std::to_string(in.scans_with_nonfinite) + " of " + std::to_string(in.positions.size()) +
+                   " scans (first in " + in.first_nonfinite_file + ")");
+  return true;
+}
+
 int runMap(const MapArguments& a) {
   if (extensionOf(a.output) != ".ot")
     throw UsageError("-o " + a.output +
@@ -235,35 +228,13 @@ int runMap(const MapArguments& a) {
     printWarning(std::string("clustering options have no effect in ") + toString(tree->getUpdateMode()) +
                  " mode");
 
-  size_t total = 0;
-  for (const Input& in : inputs) total += in.positions.size();
   if (!a.quiet)
     for (const Input& in : inputs)
       std::cerr << "cndt map: " << in.source->describe() << ", inserting " << in.positions.size() << "\n";
 
-  installInterruptHandler();
   const auto start = std::chrono::steady_clock::now();
-  ScanProgress progress(total, ScanProgress::styleFor(a.quiet), "map");
   Totals totals;
-  size_t done = 0;
-  for (Input& in : inputs) {
-    for (size_t position : in.positions) {
-      if (interruptRequested()) {
-        progress.finish();
-        printError("interrupted after " + std::to_string(done) + " of " + std::to_string(total) +
-                   " scans; nothing written");
-        return kExitInterrupted;
-      }
-      insertScan(*tree, in, in.source->read(position), totals);
-      progress.update(++done);
-    }
-  }
-  progress.finish();
-  for (const Input& in : inputs)
-    if (in.nonfinite_points > 0)
-      printWarning(in.path + ": skipped " + std::to_string(in.nonfinite_points) + " NaN/Inf points in " +
-                   std::to_string(in.scans_with_nonfinite) + " of " + std::to_string(in.positions.size()) +
-                   " scans (first in " + in.first_nonfinite_file + ")");
+  if (!insertAll(*tree, inputs, totals, a.quiet)) return kExitInterrupted;
 
   tree->write(a.output);  // crash-safe: the old file stays until the new one is complete
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -271,8 +242,7 @@ int runMap(const MapArguments& a) {
   return kExitOk;
 }
 
-CommandRunner setupMap(CLI::App& app) {
-  auto a = std::make_shared<MapArguments>();
+void addInputOption(CLI::App& app, MapArguments* a) {
   app.add_option("INPUT", a->inputs,
                  "Point-cloud logs, inserted in the order given: a SemanticKITTI/KITTI sequence folder "
                  "(velodyne/, optional labels/, poses.txt, calib.txt), a folder of .pcd files (DynamicMap "
@@ -281,11 +251,9 @@ CommandRunner setupMap(CLI::App& app) {
       ->required()
       ->type_name("PATH")
       ->default_str("");
-  app.add_option("-o,--output", a->output,
-                 "The map to write (.ot, written crash-safely: an existing file is replaced only once the "
-                 "new map is complete)")
-      ->required()
-      ->type_name("MAP.ot");
+}
+
+void addBuildOptions(CLI::App& app, MapArguments* a) {
   a->mode_option = app.add_option("--mode", a->mode,
                                   "Update model: octomap (OctoMap's own, node for node an octomap::OcTree), "
                                   "ndt-om (NDT-OM, Saarinen et al. 2013) or c-ndt-om (clustered NDT-OM). With "
@@ -314,6 +282,17 @@ CommandRunner setupMap(CLI::App& app) {
   app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
   a->sensor.addTo(app);
   a->clustering.addTo(app);
+}
+
+CommandRunner setupMap(CLI::App& app) {
+  auto a = std::make_shared<MapArguments>();
+  addInputOption(app, a.get());
+  app.add_option("-o,--output", a->output,
+                 "The map to write (.ot, written crash-safely: an existing file is replaced only once the "
+                 "new map is complete)")
+      ->required()
+      ->type_name("MAP.ot");
+  addBuildOptions(app, a.get());
   app.footer(
       "Progress goes to stderr (a bar on a terminal, a line every 10 % otherwise), the summary to stdout.\n"
       "Examples:\n"
@@ -328,4 +307,15 @@ CommandRunner setupMap(CLI::App& app) {
      &setupMap});
 
 }  // namespace
+
+// ---- the pipeline for other commands that build a map as `cndt map` does ----------
+
+void addMapInputOption(CLI::App& app, MapArguments& a) { addInputOption(app, &a); }
+void addMapBuildOptions(CLI::App& app, MapArguments& a) { addBuildOptions(app, &a); }
+std::unique_ptr<ClusteredNdtOcTree> setUpMapTree(const MapArguments& a) { return setUpTree(a); }
+std::vector<Input> openMapInputs(const MapArguments& a) { return openInputs(a); }
+bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet) {
+  return insertAll(tree, inputs, totals, quiet);
+}
+
 }  // namespace cndt::cli

@@ -1,0 +1,81 @@
+#pragma once
+// The map-building pipeline of `cndt map`, for the commands that build a map
+// exactly as it does (`cndt clean`): its options, the tree set-up, the
+// inputs, the insertion of every chosen scan with progress. The code lives
+// in commands/MapCommand.cpp; this header only lets others call it.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "cndt_octomap/io/Scan.h"
+#include "options/ClusteringOptions.h"
+#include "options/FrameRange.h"
+#include "options/SensorModelOptions.h"
+#include "options/ThreadOptions.h"
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
+namespace cndt::cli {
+
+/// What `cndt map`'s options parse into.
+struct MapArguments {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string update;
+  std::string mode = toString(UpdateMode::ClusteredNdtOm);
+  double resolution_m = 0.6;
+  std::string pose = "source";
+  bool no_labels = false;
+  bool quiet = false;
+  CLI::Option* mode_option = nullptr;
+  CLI::Option* resolution_option = nullptr;
+  SensorModelOptions sensor;
+  ClusteringOptions clustering;
+  ThreadOptions threads;
+  FrameRangeOption frames;
+};
+
+/// One INPUT opened, with the scans chosen by --frames.
+struct Input {
+  std::string path;
+  std::unique_ptr<io::ScanSource> source;
+  std::vector<size_t> positions;  // the scans to insert
+  // What reading found, for the warnings at the end.
+  size_t nonfinite_points = 0;
+  size_t scans_with_nonfinite = 0;
+  std::string first_nonfinite_file;
+};
+
+/// What the insertion did, for the summary.
+struct Totals {
+  size_t scans_inserted = 0;
+  size_t scans_empty = 0;  // no finite point left: skipped
+  size_t points_read = 0;
+  size_t points_used = 0;
+  size_t points_out_of_range = 0;  // also outside the key space
+  size_t points_nonfinite = 0;
+  double update_s = 0.0;
+};
+
+/// INPUT... (positional), as `cndt map` declares it.
+void addMapInputOption(CLI::App& app, MapArguments& a);
+/// Every option of `cndt map` but INPUT and -o: mode, resolution, frames,
+/// pose, labels, --update, threads, quiet, sensor model, clustering.
+void addMapBuildOptions(CLI::App& app, MapArguments& a);
+
+/// The tree to insert into: new, or read from --update; throws UsageError
+/// or the library's errors.
+std::unique_ptr<ClusteredNdtOcTree> setUpMapTree(const MapArguments& a);
+/// Every INPUT opened and checked, with its chosen scans; throws InputError.
+std::vector<Input> openMapInputs(const MapArguments& a);
+/// Inserts the chosen scans of every input in order, with progress on
+/// stderr and a warning per input with NaN/Inf points; false (after
+/// printing why) when interrupted by Ctrl-C.
+bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet);
+
+}  // namespace cndt::cli
