@@ -1,5 +1,7 @@
 #include "cndt_octomap/eval/BenchmarkScore.h"
 
+#include <sstream>
+
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/RadiusSearch.h"
 #include "cndt_octomap/io/PointCloudPcd.h"
@@ -14,9 +16,12 @@ GroundTruthCloud readGroundTruthPcd(const std::string& path) {
   gt.dynamic.reserve(cloud.points.size());
   for (size_t i = 0; i < cloud.intensity.size(); ++i) {
     const float v = cloud.intensity[i];
-    if (v != 0.0f && v != 1.0f)
-      throw InputError(path, "intensity " + std::to_string(v) + " of point " + std::to_string(i) +
+    if (v != 0.0f && v != 1.0f) {
+      std::ostringstream value;
+      value << v;
+      throw InputError(path, "intensity " + value.str() + " of point " + std::to_string(i) +
                                  " is not 0 (static) or 1 (dynamic): not a ground-truth cloud");
+    }
     gt.dynamic.push_back(v == 1.0f ? 1 : 0);
   }
   gt.points = std::move(cloud.points);

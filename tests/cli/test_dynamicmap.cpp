@@ -1,0 +1,180 @@
+// The DynamicMap Benchmark's layout end to end: `cndt sim --format
+// dynamicmap` writes what `cndt map` and `cndt clean` read back, `cndt
+// convert` writes a real sequence in it, and `cndt eval benchmark` scores
+// output clouds against gt_cloud.pcd; malformed ground truth is refused.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "CliTestSupport.h"
+#include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "cndt_octomap/io/PointCloudPcd.h"
+#include "cndt_octomap/io/PointMask.h"
+#include "cndt_octomap/io/Scan.h"
+
+namespace cndt::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t occupiedLeaves(const ClusteredNdtOcTree& map) {
+  size_t n = 0;
+  for (auto it = map.begin_leafs(), end = map.end_leafs(); it != end; ++it) n += map.isNodeOccupied(*it);
+  return n;
+}
+
+class CliDynamicMap : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    const RunResult k = runCndt({"sim", "--preset", "tiny", "-o", dir_->file("kitti"), "-q"});
+    const RunResult d = runCndt({"sim", "--preset", "tiny", "--format", "dynamicmap", "-o", dir_->file("dm"), "-q"});
+    ASSERT_EQ(k.exit_code, 0) << describe(k);
+    ASSERT_EQ(d.exit_code, 0) << describe(d);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static TempDir* dir_;
+};
+TempDir* CliDynamicMap::dir_ = nullptr;
+
+TEST_F(CliDynamicMap, SimulatedSceneReadsBackAsTheSameScans) {
+  const auto dm = io::openScanSource(dir_->file("dm/00"));
+  const auto kitti = io::openScanSource(dir_->file("kitti/sequences/00"));
+  ASSERT_EQ(dm->size(), 10u);
+  ASSERT_EQ(kitti->size(), 10u);
+  EXPECT_TRUE(dm->hasLabels());
+  size_t gt_expected = 0, dynamic_expected = 0;
+  for (size_t i = 0; i < dm->size(); ++i) {
+    const io::Scan a = dm->read(i), b = kitti->read(i);
+    ASSERT_EQ(a.points.size(), b.points.size()) << i;
+    EXPECT_EQ(a.labels, b.labels) << i;
+    EXPECT_LT((a.origin - b.origin).norm(), 1e-4) << i;  // VIEWPOINT is the sensor pose
+    double worst = 0.0;
+    for (size_t k = 0; k < a.points.size(); ++k) {
+      worst = std::max(worst, static_cast<double>((a.points[k] - b.points[k]).norm()));
+      if ((b.points[k] - b.origin).norm() <= 50.0f) {
+        ++gt_expected;
+        dynamic_expected += (b.labels[k] & 0xFFFF) >= 252 && (b.labels[k] & 0xFFFF) <= 259;
+      }
+    }
+    EXPECT_LT(worst, 1e-3) << i;  // float rounding of two paths to the world frame
+  }
+  const io::PointCloudData gt = io::readPointCloudPcd(dir_->file("dm/00/gt_cloud.pcd"));
+  ASSERT_EQ(gt.intensity.size(), gt.points.size());
+  ASSERT_EQ(gt.labels.size(), gt.points.size());
+  size_t dynamic = 0;
+  for (float v : gt.intensity) dynamic += v == 1.0f;
+  EXPECT_NEAR(static_cast<double>(gt.points.size()), static_cast<double>(gt_expected), 5.0);  // 50 m boundary
+  EXPECT_EQ(dynamic, dynamic_expected);
+  EXPECT_GT(dynamic, 50u);
+
+  // `cndt map` reads the layout; the map is that of the SemanticKITTI layout
+  // but for the rounding above.
+  const RunResult a = runCndt({"map", dir_->file("dm/00"), "-o", dir_->file("dm.ot"), "-q", "--threads", "2"});
+  const RunResult b = runCndt({"map", dir_->file("kitti/sequences/00"), "-o", dir_->file("kitti.ot"), "-q"});
+  ASSERT_EQ(a.exit_code, 0) << describe(a);
+  ASSERT_EQ(b.exit_code, 0) << describe(b);
+  const auto ma = readClusteredNdtOcTree(dir_->file("dm.ot")), mb = readClusteredNdtOcTree(dir_->file("kitti.ot"));
+  EXPECT_EQ(ma->scanCount(), 10u);
+  EXPECT_NEAR(static_cast<double>(occupiedLeaves(*ma)), static_cast<double>(occupiedLeaves(*mb)),
+              0.01 * static_cast<double>(occupiedLeaves(*mb)));
+  EXPECT_GT(ma->clusters().count(), 0u);  // the label field reached the map
+}
+
+TEST_F(CliDynamicMap, CleanOutputScoredByTheBenchmarkRuleMatchesEvalDynamic) {
+  const std::string out = dir_->file("dm/00/cndt_output.pcd"), csv = dir_->file("bench.csv");
+  const RunResult c = runCndt({"clean", dir_->file("dm/00"), "-o", out, "-q", "--mode", "ndt-om"});
+  ASSERT_EQ(c.exit_code, 0) << describe(c);
+  const RunResult s =
+      runCndt({"eval", "benchmark", "--gt", dir_->file("dm/00/gt_cloud.pcd"), out, "--csv", csv, "--per-object"});
+  ASSERT_EQ(s.exit_code, 0) << describe(s);
+  EXPECT_NE(s.out.find("within 5 cm"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("moving-car 2"), std::string::npos) << s.out;
+  const std::string row = readFile(csv);
+  // The same scans scored by `cndt eval dynamic` (benchmark rule, same ground truth).
+  const RunResult e = runCndt({"eval", "dynamic", dir_->file("kitti/sequences/00"), "--variants", "ndt-om", "-q",
+                               "--csv", dir_->file("dyn.csv")});
+  ASSERT_EQ(e.exit_code, 0) << describe(e);
+  const std::string line = readFile(dir_->file("dyn.csv"));
+  // The named column of the first data row.
+  const auto value = [](const std::string& csv_text, const std::string& name) {
+    std::istringstream lines(csv_text);
+    std::string header, data, h, d;
+    std::getline(lines, header);
+    std::getline(lines, data);
+    std::istringstream hs(header), ds(data);
+    while (std::getline(hs, h, ',') && std::getline(ds, d, ','))
+      if (h == name) return std::stod(d);
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  EXPECT_NEAR(value(row, "aa"), value(line, "bench_aa"), 0.005) << row << line;
+  EXPECT_NEAR(value(row, "sa"), value(line, "bench_sa"), 0.005) << row << line;
+}
+
+TEST_F(CliDynamicMap, GroundTruthWithoutIntensityOrWithOtherValuesIsRefused) {
+  io::PointCloudData cloud;
+  cloud.points.push_back(1, 2, 3);
+  cloud.points.push_back(4, 5, 6);
+  io::writePointCloudPcd(dir_->file("no_intensity.pcd"), cloud);
+  RunResult r = runCndt({"eval", "benchmark", "--gt", dir_->file("no_intensity.pcd"), dir_->file("no_intensity.pcd")});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("no_intensity.pcd: has no intensity field"), std::string::npos) << r.err;
+  cloud.intensity = {0.0f, 0.5f};
+  io::writePointCloudPcd(dir_->file("half.pcd"), cloud);
+  r = runCndt({"eval", "benchmark", "--gt", dir_->file("half.pcd"), dir_->file("half.pcd")});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("intensity 0.5"), std::string::npos) << r.err;
+  cloud.intensity = {0.0f, 1.0f};
+  io::writePointCloudPcd(dir_->file("gt.pcd"), cloud);
+  r = runCndt({"eval", "benchmark", "--gt", dir_->file("gt.pcd"), dir_->file("missing.pcd")});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("missing.pcd"), std::string::npos) << r.err;
+  // An empty output cloud is a result (nothing kept), not an error.
+  io::writePointCloudPcd(dir_->file("empty.pcd"), io::PointCloudData{});
+  r = runCndt({"eval", "benchmark", "--gt", dir_->file("gt.pcd"), dir_->file("empty.pcd")});
+  EXPECT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.out.find("| 0 | 0.00 | 100.00 | 0.00 |"), std::string::npos) << r.out;
+}
+
+TEST(CliConvert, RealSequenceInTheCameraViewForm) {
+  TempDir dir;
+  const std::string raw = dataPath("kitti-raw-0005/sequences/00");
+  const RunResult r = runCndt({"convert", raw, "--frames", "0:1", "-o", dir.file("cam"), "--crop-to-mask",
+                               "--scan-max-range", "50", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(filesIn(dir.file("cam/pcd")), (std::vector<std::string>{"000000.pcd", "000001.pcd"}));
+  io::SourceOptions masked;
+  masked.mask_folder = io::findDefaultMaskFolder(raw);
+  const auto source = io::openScanSource(raw, masked);
+  size_t expected = 0;
+  for (size_t i = 0; i < 2; ++i) {
+    const io::Scan s = source->read(i);
+    size_t n = 0;
+    for (size_t k = 0; k < s.points.size(); ++k) n += s.mask[k] && (s.points[k] - s.origin).norm() <= 50.0f;
+    const io::PointCloudData frame = io::readPointCloudPcd(dir.file("cam/pcd/" + std::string(i ? "000001" : "000000") + ".pcd"));
+    EXPECT_NEAR(static_cast<double>(frame.points.size()), static_cast<double>(n), 3.0) << i;
+    const Eigen::Vector3d t = frame.viewpoint.translation();
+    EXPECT_LT((octomap::point3d(static_cast<float>(t.x()), static_cast<float>(t.y()), static_cast<float>(t.z())) -
+               s.origin).norm(), 1e-4);
+    expected += n;
+  }
+  const io::PointCloudData gt = io::readPointCloudPcd(dir.file("cam/gt_cloud.pcd"));
+  EXPECT_NEAR(static_cast<double>(gt.points.size()), static_cast<double>(expected), 6.0);
+
+  // Cropping needs a mask; a sequence folder is needed for one.
+  RunResult bad = runCndt({"convert", raw, "-o", dir.file("x"), "--crop-to-mask", "--no-mask"});
+  EXPECT_EQ(bad.exit_code, 2) << describe(bad);
+  bad = runCndt({"convert", dataPath("pcd"), "-o", dir.file("y"), "--mask", dir.file("cam")});
+  EXPECT_EQ(bad.exit_code, 1) << describe(bad);
+  EXPECT_NE(bad.err.find("SemanticKITTI sequence folders only"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace cndt::test
