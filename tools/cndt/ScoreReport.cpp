@@ -27,25 +27,11 @@ std::string className(uint16_t cls) {
   return l ? l->name : "class " + std::to_string(cls);
 }
 
-// tracks.csv of each input folder that has one (instance -> name).
+// tracks.csv of each input folder (instance -> name).
 std::map<std::string, std::map<uint16_t, std::string>> trackNames(const std::vector<std::string>& inputs) {
   std::map<std::string, std::map<uint16_t, std::string>> out;
-  for (const auto& in : inputs) {
-    const std::filesystem::path tracks = std::filesystem::path(in) / "tracks.csv";
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(tracks, ec)) out[in] = io::readTrackNames(tracks.string());
-  }
+  for (const auto& in : inputs) out[in] = trackNamesIn(in);
   return out;
-}
-
-std::string objectName(const std::map<uint16_t, std::string>* names, uint32_t label) {
-  const uint16_t instance = labelInstance(label);
-  std::string text = className(labelClass(label)) + " " + std::to_string(instance);
-  if (names) {
-    const auto it = names->find(instance);
-    if (it != names->end()) text += ", " + it->second;
-  }
-  return text;
 }
 
 std::string csvText(const std::string& text) {
@@ -56,6 +42,21 @@ std::string csvText(const std::string& text) {
 }
 
 }  // namespace
+
+std::map<uint16_t, std::string> trackNamesIn(const std::string& folder) {
+  const std::filesystem::path tracks = std::filesystem::path(folder) / "tracks.csv";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(tracks, ec)) return {};
+  return io::readTrackNames(tracks.string());
+}
+
+std::string dynamicObjectName(uint32_t label, const std::map<uint16_t, std::string>& names) {
+  const uint16_t instance = labelInstance(label);
+  std::string text = className(labelClass(label)) + " " + std::to_string(instance);
+  const auto it = names.find(instance);
+  if (it != names.end()) text += ", " + it->second;
+  return text;
+}
 
 std::vector<ScoreColumn> scoreColumns(bool benchmark_rule) {
   std::vector<ScoreColumn> c;
@@ -100,10 +101,9 @@ void printObjectTable(std::ostream& out, const std::vector<std::string>& inputs,
          "|---|---|---|---:|---:|---:|\n";
   for (size_t i = 0; i < results.size(); ++i) {
     const std::string& input = inputs[i / variants.size()];
-    const auto it = names.find(input);
     for (const auto& o : results[i].objects)
       out << "| " << input << " | " << variants[i % variants.size()].name << " | "
-          << objectName(it == names.end() ? nullptr : &it->second, o.label) << " | " << o.points << " | "
+          << dynamicObjectName(o.label, names.at(input)) << " | " << o.points << " | "
           << fixed1(percent(o.removed_cell, o.points)) << " | "
           << (results[i].benchmark_measured ? fixed1(percent(o.removed_benchmark, o.points)) : "-") << " |\n";
   }
@@ -116,10 +116,9 @@ std::string objectCsv(const std::vector<std::string>& inputs, const std::vector<
   s << "input,variant,class,instance,name,points,removed_cell,removed_benchmark\n";
   for (size_t i = 0; i < results.size(); ++i) {
     const std::string& input = inputs[i / variants.size()];
-    const auto it = names.find(input);
     for (const auto& o : results[i].objects)
       s << csvText(input) << ',' << csvText(variants[i % variants.size()].name) << ',' << labelClass(o.label) << ','
-        << labelInstance(o.label) << ',' << csvText(objectName(it == names.end() ? nullptr : &it->second, o.label))
+        << labelInstance(o.label) << ',' << csvText(dynamicObjectName(o.label, names.at(input)))
         << ',' << o.points << ',' << o.removed_cell << ','
         << (results[i].benchmark_measured ? std::to_string(o.removed_benchmark) : "") << '\n';
   }

@@ -2,7 +2,9 @@
 // What `cndt eval dynamic` reports of the scoring pass beyond density: the
 // columns of both rules (table and CSV), and the per-object removal.
 
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -25,6 +27,11 @@ std::vector<ScoreColumn> scoreColumns(bool benchmark_rule);
 /// Extra per-run CSV columns that are counts, not spread over runs.
 std::string scoreCountsCsvHeader();
 std::string scoreCountsCsv(const eval::DynamicRun& run);
+
+/// The instance names of tracks.csv in `folder` (empty when there is none).
+std::map<uint16_t, std::string> trackNamesIn(const std::string& folder);
+/// "moving-car 1" and, when `names` has the instance, ", Van (track 0)".
+std::string dynamicObjectName(uint32_t label, const std::map<uint16_t, std::string>& names);
 
 /// One row per dynamic object and run: | input | variant | object | points
 /// | removed (cell) | removed (benchmark) |. Names come from tracks.csv in

@@ -6,13 +6,17 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "Command.h"
 #include "Console.h"
 #include "Interrupt.h"
 #include "Progress.h"
+#include "cndt_octomap/AtomicFile.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/DynamicMapExport.h"
 #include "cndt_octomap/io/PointMask.h"
@@ -80,6 +84,16 @@ int runConvert(const ConvertArguments& a) {
   }
   progress.finish();
   exporter.finish();
+  // The names of the instances travel with the ground truth (eval reads them).
+  const std::filesystem::path tracks = std::filesystem::path(a.input) / "tracks.csv";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(tracks, ec)) {
+    const std::string text = [&] {
+      std::ifstream in(tracks, std::ios::binary);
+      return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }();
+    writeFileAtomically((std::filesystem::path(a.out) / "tracks.csv").string(), [&](std::ostream& os) { os << text; });
+  }
   if (skipped_nonfinite > 0)
     printWarning(a.input + ": skipped " + std::to_string(skipped_nonfinite) + " NaN/Inf points");
   const auto& gt = exporter.groundTruth();

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -12,8 +13,8 @@
 #include "Console.h"
 #include "EvalSubcommands.h"
 #include "OutputPath.h"
+#include "ScoreReport.h"
 #include "cndt_octomap/AtomicFile.h"
-#include "cndt_octomap/SemanticKittiLabels.h"
 #include "cndt_octomap/eval/BenchmarkScore.h"
 #include "cndt_octomap/io/PointCloudPcd.h"
 #include "options/ThreadOptions.h"
@@ -34,12 +35,6 @@ std::string percent(double share) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.2f", 100.0 * share);
   return text;
-}
-
-std::string objectName(uint32_t label) {
-  const SemanticLabel* l = findSemanticLabel(labelClass(label));
-  return (l ? std::string(l->name) : "class " + std::to_string(labelClass(label))) + " " +
-         std::to_string(labelInstance(label));
 }
 
 int runBenchmark(const BenchmarkArguments& a) {
@@ -77,10 +72,11 @@ int runBenchmark(const BenchmarkArguments& a) {
     if (gt.labels.empty())
       printWarning(a.gt + ": has no label field, so there are no per-object figures");
     else {
+      const auto names = trackNamesIn(std::filesystem::path(a.gt).parent_path().string());
       out << "\n| output | dynamic object | points | removed % |\n|---|---|---:|---:|\n";
       for (size_t i = 0; i < scores.size(); ++i)
         for (const auto& o : scores[i].objects)
-          out << "| " << a.outputs[i] << " | " << objectName(o.label) << " | " << o.points << " | "
+          out << "| " << a.outputs[i] << " | " << dynamicObjectName(o.label, names) << " | " << o.points << " | "
               << percent(o.removedShare()) << " |\n";
     }
   }
@@ -107,7 +103,9 @@ CommandRunner addBenchmarkSubcommand(CLI::App& eval) {
       ->check(CLI::Range(1e-6, 100.0))
       ->capture_default_str();
   app->add_option("--csv", a->csv, "Also write one row per output here")->type_name("FILE.csv");
-  app->add_flag("--per-object", a->per_object, "Also print the removal of each dynamic object (needs a label field)");
+  app->add_flag("--per-object", a->per_object,
+                "Also print the removal of each dynamic object (needs a label field; names from tracks.csv beside "
+                "the ground truth, which `cndt convert` copies there)");
   a->threads.addTo(*app);
   app->footer(
       "Example (the DynamicMap layout of a sequence, cleaned by cndt and by DUFOMap):\n"
