@@ -74,7 +74,7 @@ int runConvert(const ConvertArguments& a) {
     if (interruptRequested()) {
       progress.finish();
       printError("interrupted after " + std::to_string(done) + " scans; " + a.out +
-                 " holds those scans and no gt_cloud.pcd");
+                 "/pcd holds the scans written so far, gt_cloud.pcd was not written");
       return kExitInterrupted;
     }
     const io::Scan scan = source->read(position);
