@@ -87,7 +87,8 @@ void scoreRun(const ClusteredNdtOcTree& map, const io::ScanSource& source, const
   std::vector<uint8_t> benchmark_kept;
   if (s.benchmark_rule) {
     output.build();
-    benchmark_kept = keptByNearbyOutput(output, gt, settings.threads);
+    // Points the map keeps are output points themselves: only the others are searched.
+    benchmark_kept = keptByNearbyOutput(output, gt, cell_kept, settings.threads);
     run.benchmark = countAccuracy(gt, benchmark_kept);
     run.benchmark_measured = true;
   }

@@ -36,6 +36,7 @@ RadiusSearch::RadiusSearch(double radius_m) : radius_(radius_m), inverse_(1.0 / 
 
 std::array<int32_t, 3> RadiusSearch::cellOf(double x, double y, double z) const {
   const double c[3] = {std::floor(x * inverse_), std::floor(y * inverse_), std::floor(z * inverse_)};
+  // kEmpty and the neighbours of every cell stay representable.
   constexpr double lo = std::numeric_limits<int32_t>::min() + 2.0, hi = std::numeric_limits<int32_t>::max() - 2.0;
   for (double v : c)
     if (!(v >= lo && v <= hi))
@@ -57,45 +58,61 @@ void RadiusSearch::add(const octomap::Pointcloud& points) {
   for (size_t i = 0; i < points.size(); ++i) add(points[i]);
 }
 
+// Counting sort by cell through the hash table itself (no comparison sort):
+// count the points of each cell, give each cell its run, scatter the points.
 void RadiusSearch::build() {
   if (built_) return;
-  struct Keyed {
-    std::array<int32_t, 3> cell;
-    uint32_t index;
-  };
-  std::vector<Keyed> keyed(points_.size());
-  for (size_t i = 0; i < points_.size(); ++i)
-    keyed[i] = {cellOf(points_[i][0], points_[i][1], points_[i][2]), static_cast<uint32_t>(i)};
-  std::sort(keyed.begin(), keyed.end(),
-            [](const Keyed& a, const Keyed& b) { return a.cell != b.cell ? a.cell < b.cell : a.index < b.index; });
-  std::vector<std::array<float, 3>> sorted(points_.size());
-  size_t cells = 0;
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    sorted[i] = points_[keyed[i].index];
-    cells += i == 0 || keyed[i].cell != keyed[i - 1].cell;
-  }
-  points_ = std::move(sorted);
+  const size_t n = points_.size();
+  std::vector<std::array<int32_t, 3>> cells(n);
+  for (size_t i = 0; i < n; ++i) cells[i] = cellOf(points_[i][0], points_[i][1], points_[i][2]);
 
-  size_t slots = 16;
-  while (slots < 2 * cells) slots *= 2;  // load factor <= 0.5
-  table_.assign(slots, Cell{});
-  slot_mask_ = slots - 1;
-  for (size_t begin = 0; begin < keyed.size();) {
-    size_t end = begin + 1;
-    while (end < keyed.size() && keyed[end].cell == keyed[begin].cell) ++end;
-    const auto& c = keyed[begin].cell;
+  // Pass 1: the distinct cells and their point counts (in `end`), table kept under half full.
+  table_.assign(16, Cell{});
+  slot_mask_ = table_.size() - 1;
+  size_t used = 0;
+  const auto slotOf = [this](const std::array<int32_t, 3>& c) {
     uint64_t slot = hashCell(c[0], c[1], c[2]) & slot_mask_;
-    while (table_[slot].begin != table_[slot].end) slot = (slot + 1) & slot_mask_;
-    table_[slot] = {c[0], c[1], c[2], static_cast<uint32_t>(begin), static_cast<uint32_t>(end)};
-    begin = end;
+    while (table_[slot].x != kEmpty &&
+           (table_[slot].x != c[0] || table_[slot].y != c[1] || table_[slot].z != c[2]))
+      slot = (slot + 1) & slot_mask_;
+    return slot;
+  };
+  for (const auto& c : cells) {
+    uint64_t slot = slotOf(c);
+    if (table_[slot].x != kEmpty) {
+      ++table_[slot].end;
+      continue;
+    }
+    if (2 * (used + 1) > table_.size()) {
+      std::vector<Cell> old(2 * table_.size(), Cell{});
+      old.swap(table_);
+      slot_mask_ = table_.size() - 1;
+      for (const Cell& e : old)
+        if (e.x != kEmpty) table_[slotOf({e.x, e.y, e.z})] = e;
+      slot = slotOf(c);
+    }
+    table_[slot] = {c[0], c[1], c[2], 0, 1};
+    ++used;
   }
+  // Pass 2: each cell's run, in slot order; `end` becomes the fill cursor.
+  uint32_t offset = 0;
+  for (Cell& e : table_) {
+    if (e.x == kEmpty) continue;
+    const uint32_t count = e.end - e.begin;
+    e.begin = e.end = offset;
+    offset += count;
+  }
+  // Pass 3: the points into their runs.
+  std::vector<std::array<float, 3>> sorted(n);
+  for (size_t i = 0; i < n; ++i) sorted[table_[slotOf(cells[i])].end++] = points_[i];
+  points_ = std::move(sorted);
   built_ = true;
 }
 
 const RadiusSearch::Cell* RadiusSearch::find(int32_t x, int32_t y, int32_t z) const {
   for (uint64_t slot = hashCell(x, y, z) & slot_mask_;; slot = (slot + 1) & slot_mask_) {
     const Cell& c = table_[slot];
-    if (c.begin == c.end) return nullptr;
+    if (c.x == kEmpty) return nullptr;
     if (c.x == x && c.y == y && c.z == z) return &c;
   }
 }

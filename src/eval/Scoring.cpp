@@ -78,6 +78,23 @@ std::vector<uint8_t> keptByNearbyOutput(const RadiusSearch& output, const Ground
   return output.anyWithin(gt.points, threads);
 }
 
+std::vector<uint8_t> keptByNearbyOutput(const RadiusSearch& output, const GroundTruthCloud& gt,
+                                        const std::vector<uint8_t>& in_output, unsigned threads) {
+  checkKept(gt, in_output, "keptByNearbyOutput");
+  octomap::Pointcloud rest;
+  std::vector<size_t> where;
+  for (size_t i = 0; i < in_output.size(); ++i)
+    if (!in_output[i]) {
+      rest.push_back(gt.points[i]);
+      where.push_back(i);
+    }
+  std::vector<uint8_t> kept(in_output.size(), 0);
+  for (size_t i = 0; i < in_output.size(); ++i) kept[i] = in_output[i] ? 1 : 0;
+  const std::vector<uint8_t> found = output.anyWithin(rest, threads);
+  for (size_t k = 0; k < where.size(); ++k) kept[where[k]] = found[k];
+  return kept;
+}
+
 std::vector<ObjectRemoval> objectRemoval(const GroundTruthCloud& gt, const std::vector<uint8_t>& kept) {
   checkKept(gt, kept, "objectRemoval");
   if (gt.labels.empty()) return {};

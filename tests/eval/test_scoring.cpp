@@ -92,6 +92,7 @@ TEST(Scoring, CellRuleAndBenchmarkRuleOnOneGroundTruth) {
   output.build();
   const std::vector<uint8_t> bench_kept = eval::keptByNearbyOutput(output, c.gt);
   EXPECT_EQ(bench_kept, (std::vector<uint8_t>{1, 1, 0, 1, 0, 0, 1, 1}));
+  EXPECT_EQ(eval::keptByNearbyOutput(output, c.gt, c.cell_kept), bench_kept);  // the shortcut of eval dynamic
   const eval::AccuracyCounts bench = eval::countAccuracy(c.gt, bench_kept);
   EXPECT_EQ(bench.static_kept, 2u);
   EXPECT_EQ(bench.dynamic_removed, 2u);

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <octomap/Pointcloud.h>
@@ -40,9 +41,11 @@ class RadiusSearch {
   size_t size() const { return points_.size(); }
 
  private:
+  /// An empty slot has x == kEmpty, which no cell coordinate takes.
+  static constexpr int32_t kEmpty = std::numeric_limits<int32_t>::min();
   struct Cell {
-    int32_t x = 0, y = 0, z = 0;
-    uint32_t begin = 0, end = 0;  ///< the cell's run in points_; begin == end: empty slot
+    int32_t x = kEmpty, y = 0, z = 0;
+    uint32_t begin = 0, end = 0;  ///< the cell's run in points_
   };
   std::array<int32_t, 3> cellOf(double x, double y, double z) const;
   const Cell* find(int32_t x, int32_t y, int32_t z) const;

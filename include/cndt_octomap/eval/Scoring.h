@@ -77,6 +77,12 @@ AccuracyCounts countAccuracy(const GroundTruthCloud& gt, const std::vector<uint8
 /// within its radius of the ground-truth point.
 class RadiusSearch;
 std::vector<uint8_t> keptByNearbyOutput(const RadiusSearch& output, const GroundTruthCloud& gt, unsigned threads = 1);
+/// The same when the ground-truth points with `in_output` 1 are known to be
+/// points of the output themselves (the cell rule kept them): those are kept
+/// without a search, only the others are looked up. Throws
+/// std::invalid_argument for a size mismatch.
+std::vector<uint8_t> keptByNearbyOutput(const RadiusSearch& output, const GroundTruthCloud& gt,
+                                        const std::vector<uint8_t>& in_output, unsigned threads = 1);
 
 /// One dynamic object: the dynamic ground-truth points of one label (class
 /// and instance; instance 0 pools a class's points without an instance).
