@@ -4,7 +4,8 @@
 #
 #   experiments/run_all.sh
 #
-# Settings (environment): SEEDS ("1 2 3"), SCANS (0: preset defaults), JOBS
+# Settings (environment): REAL=1 also runs real.sh (kitti-raw-0005; DUFOMAP
+# names a dufomap_run for its DUFOMap rows), SEEDS ("1 2 3"), SCANS (0: preset defaults), JOBS
 # (2), WORK (simulated data, removed afterwards unless KEEP_WORK=1),
 # RESULTS, CNDT; see experiments/common.sh. The defaults take about 10-15
 # minutes on 2 cores and need about 8 GB in WORK while they run.
@@ -29,6 +30,8 @@ step accuracy "$EXPERIMENTS_DIR/accuracy.sh"
 step lifelong "$EXPERIMENTS_DIR/lifelong.sh"
 step parking-lot "$EXPERIMENTS_DIR/parking_lot.sh"
 step ablation "$EXPERIMENTS_DIR/ablation.sh"
+# Real LiDAR (kitti-raw-0005, about 7 minutes more; DUFOMap too when DUFOMAP is set).
+[ -n "${REAL:-}" ] && step real "$EXPERIMENTS_DIR/real.sh"
 total=$(($(date +%s) - start))
 
 # ---- the results page --------------------------------------------------------
@@ -75,6 +78,12 @@ page="$RESULTS/RESULTS.md"
     cat "$RESULTS/section-$s.md"
     echo
   done
+  if [ -f "$RESULTS/real.md" ]; then
+    echo "The real-LiDAR section below comes from \`experiments/real.sh\` (run by this script with REAL=1; details in docs/evaluation.md)."
+    echo
+    cat "$RESULTS/real.md"
+    echo
+  fi
   cat <<'MD'
 ## Reproducing
 
