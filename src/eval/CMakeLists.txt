@@ -7,11 +7,16 @@ if(NOT TARGET cndt_octomap_io OR NOT TARGET cndt_octomap_sim)
   return()
 endif()
 cndt_add_module(eval
+  BenchmarkScore.cpp
   DynamicDensity.cpp
+  DynamicMapExport.cpp
   Experiments.cpp
   Lifelong.cpp
   MapVariant.cpp
   PointAccuracy.cpp
+  PointClassification.cpp
+  RadiusSearch.cpp
+  Scoring.cpp
   Spread.cpp
 )
 # The lifelong metric reads the simulator's ground-truth records (public

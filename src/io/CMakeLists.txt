@@ -16,10 +16,14 @@ cndt_add_module(io
   FolderListing.cpp
   KittiFormat.cpp
   KittiSequence.cpp
+  KittiTracks.cpp
   LineReader.cpp
   Log2GraphSource.cpp
+  PcdFields.cpp
   PcdHeader.cpp
   PcdSource.cpp
+  PointCloudPcd.cpp
+  PointMask.cpp
   ScanAssembly.cpp
   ScanGraphSource.cpp
   ScanSource.cpp
