@@ -31,7 +31,7 @@ Row run(const cndt::sim::Scenario& sc, const cndt::sim::GroundTruth& truth, cndt
         double clamp_min, double res) {
   cndt::ClusteredNdtOcTree tree(res);
   tree.setUpdateMode(mode);
-  cndt::NdtSensorModel model;
+  cndt::NdtSensorModel model = cndt::NdtSensorModel::kitti();  // cndt map's range limits
   model.clamp_min_log_odds = clamp_min;
   tree.setSensorModel(model);
   cndt::sim::SimulatedScan scan;

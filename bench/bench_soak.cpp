@@ -53,6 +53,7 @@ double insert(cndt::ClusteredNdtOcTree& tree, const cndt::sim::SimulatedScan& s)
 
 cndt::ClusteredNdtOcTree makeTree(const Options& o) {
   cndt::ClusteredNdtOcTree tree(o.resolution);
+  tree.setSensorModel(cndt::NdtSensorModel::kitti());  // cndt map's range limits
   tree.setThreadCount(o.threads);
   return tree;
 }

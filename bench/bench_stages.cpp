@@ -42,6 +42,7 @@ StageTimes measure(UpdateMode mode, double res, unsigned threads, int rounds) {
   const ScanSet& set = kittiLabelledScans();
   ClusteredNdtOcTree tree(res);
   tree.setUpdateMode(mode);
+  tree.setSensorModel(NdtSensorModel::kitti());  // cndt map's range limits
   tree.setThreadCount(threads);
   for (size_t i = 0; i < set.points.size(); ++i)
     tree.insertPointCloud(set.points[i], set.labels[i], set.origins[i]);

@@ -57,6 +57,9 @@ class AnyMap {
     } else {
       tree_ = std::make_unique<ClusteredNdtOcTree>(res);
       tree_->setThreadCount(threads);
+      // The NDT modes range-limit the raw scans themselves (as cndt map);
+      // OctoMap mode, like OcTree, is given the scans already limited.
+      if (s != Structure::OctoMapMode) tree_->setSensorModel(NdtSensorModel::kitti());
       tree_->setUpdateMode(s == Structure::OctoMapMode ? UpdateMode::OctoMap
                            : s == Structure::NdtOm     ? UpdateMode::NdtOm
                                                        : UpdateMode::ClusteredNdtOm);

@@ -447,6 +447,7 @@ TEST(NdtRayModel, LabelHistogramsMatchTheRealLabelledScan) {
   for (const auto& p : bin) pc.push_back(p.x(), p.y(), p.z());
   ClusteredNdtOcTree tree(0.6);
   tree.setUpdateMode(UpdateMode::NdtOm);
+  tree.setSensorModel(NdtSensorModel::kitti());  // the range limits counted below
   tree.insertPointCloud(pc, labels, octomap::point3d(0, 0, 0));
   // Direct count per voxel of the points within range.
   std::map<uint64_t, std::map<uint16_t, float>> counts;

@@ -82,18 +82,21 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
   // ---- updates --------------------------------------------------------------
   using octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud;
-  /// OcTree's signature and meaning. In OctoMap mode this is OcTree's own
-  /// update (node for node the same map). In the NDT modes the scan is one
-  /// unlabelled NDT-OM update: points closer than min_range_m or farther
-  /// than max_range_m (or a positive maxrange) are dropped; lazy_eval and
-  /// discretize do not change the result there.
+  /// OcTree's signature and meaning. The sensor model's range limits apply
+  /// in every mode (the defaults drop nothing): points closer than
+  /// min_range_m are dropped, and max_range_m, or a positive maxrange, is
+  /// the maximum range. In OctoMap mode this is then OcTree's own update
+  /// with that maxrange (node for node the same map: with the default
+  /// limits, OcTree's map of the same call). In the NDT modes the scan is one
+  /// unlabelled NDT-OM update, points beyond the maximum range dropped;
+  /// lazy_eval and discretize do not change the result there.
   void insertPointCloud(const octomap::Pointcloud& scan, const octomap::point3d& sensor_origin,
                         double maxrange = -1., bool lazy_eval = false,
                         bool discretize = false) override;
   /// A labelled scan (SemanticKITTI encoding: class | instance << 16), points
   /// and origin in the world frame. Throws std::invalid_argument if the sizes
-  /// differ. In OctoMap mode occupancy is exactly OcTree's; the endpoint
-  /// cells additionally collect labels and moments.
+  /// differ. Range limits as above. In OctoMap mode occupancy is exactly
+  /// OcTree's; the endpoint cells additionally collect labels and moments.
   void insertPointCloud(const octomap::Pointcloud& points, const std::vector<uint32_t>& labels,
                         const octomap::point3d& origin, double maxrange = -1.);
 

@@ -1,9 +1,15 @@
 #pragma once
 // Parameters of the NDT-OM sensor model (DESIGN.md s.4), shared by the
-// `ndt-om` and `c-ndt-om` modes. The `octomap` mode keeps OctoMap's own
-// parameters (setProbHit, setClampingThresMin, ...) on the tree itself.
+// `ndt-om` and `c-ndt-om` modes, and the range limits of the points, which
+// insertPointCloud applies in every mode. The `octomap` mode keeps OctoMap's
+// own parameters (setProbHit, setClampingThresMin, ...) on the tree itself.
+//
+// The defaults drop no point, as OcTree drops none; kitti() holds the range
+// limits of the paper's KITTI experiments, which `cndt map` and the
+// evaluation start from.
 
 #include <cstdint>
+#include <limits>
 
 namespace cndt {
 
@@ -31,11 +37,13 @@ struct NdtSensorModel {
   uint32_t min_points_for_gaussian = 3;
   /// Covariance eigenvalues are raised to at least lambda_max / this.
   double eigenvalue_ratio = 1000.0;
-  /// Points closer than this to the sensor are dropped (m).
-  double min_range_m = 2.5;
-  /// Points farther than this are dropped (m); a positive `maxrange`
-  /// argument of insertPointCloud overrides it.
-  double max_range_m = 120.0;
+  /// Points closer than this to the sensor are dropped (m), in every mode.
+  double min_range_m = 0.0;
+  /// Points farther than this are no hits (m), in every mode; a positive
+  /// `maxrange` argument of insertPointCloud overrides it. In OctoMap mode it
+  /// is OcTree's maxrange: the rays of farther points still clear free space
+  /// up to it. Infinite: no limit (OcTree's maxrange -1).
+  double max_range_m = std::numeric_limits<double>::infinity();
   /// p_th: a pass with Gaussian likelihood h above this is decisive: its free
   /// evidence speaks for the whole object (C-NDT-OM) and counts as a miss in
   /// the membership evidence.
@@ -60,12 +68,22 @@ struct NdtSensorModel {
   /// finite logit.
   double min_pass_probability = 0.01;
 
-  /// The reference's experiment settings, for reproducing the paper: its
-  /// symmetric +-255 clamp and the paper's decisive test h > p_th. (New
-  /// cells stay judged by the scan's Gaussian: the order-independent form of
-  /// the reference's one-local-cell-at-a-time update.)
-  static NdtSensorModel paper() {
+  /// The defaults with the range limits of the paper's KITTI experiments,
+  /// the reference's scan range for the Velodyne HDL-64E on the KITTI car:
+  /// points closer than 2.5 m are dropped, and 120 m is the sensor's range.
+  /// `cndt map` and the evaluation runners start from it.
+  static NdtSensorModel kitti() {
     NdtSensorModel m;
+    m.min_range_m = 2.5;
+    m.max_range_m = 120.0;
+    return m;
+  }
+  /// The reference's experiment settings, for reproducing the paper: kitti()
+  /// with its symmetric +-255 clamp and the paper's decisive test h > p_th.
+  /// (New cells stay judged by the scan's Gaussian: the order-independent
+  /// form of the reference's one-local-cell-at-a-time update.)
+  static NdtSensorModel paper() {
+    NdtSensorModel m = kitti();
     m.clamp_min_log_odds = -255.0;
     m.decisive_needs_free_evidence = false;
     return m;

@@ -13,6 +13,7 @@ set(CNDT_CORE_SOURCES
   Membership.cpp
   NdtMoments.cpp
   NdtUpdate.cpp
+  RangeLimits.cpp
   SemanticKittiLabels.cpp
   Settings.cpp
   TreeSerialization.cpp

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "NdtUpdate.h"
+#include "RangeLimits.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/RegisterTreeTypes.h"
 
@@ -83,18 +84,30 @@ void ClusteredNdtOcTree::setThreadCount(unsigned threads) {
 void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& scan,
                                           const octomap::point3d& sensor_origin, double maxrange,
                                           bool lazy_eval, bool discretize) {
-  if (mode_ == UpdateMode::OctoMap) {
-    // OctoMap's own update, unchanged: node for node the OcTree map. (Its
-    // ray buffer is gone only from a factory shell whose read failed.)
-    if (this->keyrays.empty()) this->keyrays.resize(1);
-    octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud(
-        scan, sensor_origin, maxrange, lazy_eval, discretize);
-    last_stats_ = ScanUpdateStats{};
-    last_stats_.points_in = last_stats_.points_used = scan.size();
-    ++scan_count_;
+  if (mode_ != UpdateMode::OctoMap) {
+    NdtUpdate(*this).run(scan, nullptr, sensor_origin, maxrange);
     return;
   }
-  NdtUpdate(*this).run(scan, nullptr, sensor_origin, maxrange);
+  // OctoMap's own update, unchanged (node for node the OcTree map), on the
+  // points the range limits keep. (Its ray buffer is gone only from a
+  // factory shell whose read failed.)
+  const double max_range = detail::octoMapMaxRange(maxrange, sensor_model_);
+  ScanUpdateStats stats;
+  stats.points_in = scan.size();
+  const octomap::Pointcloud* points = &scan;
+  octomap::Pointcloud kept;
+  if (sensor_model_.min_range_m > 0.0) {
+    stats.points_skipped =
+        detail::keepPointsFromRange(scan, nullptr, sensor_origin, sensor_model_.min_range_m, kept, nullptr);
+    points = &kept;
+  }
+  stats.points_skipped += detail::countPointsBeyond(*points, sensor_origin, max_range);
+  stats.points_used = stats.points_in - stats.points_skipped;
+  if (this->keyrays.empty()) this->keyrays.resize(1);
+  octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud(*points, sensor_origin, max_range,
+                                                                   lazy_eval, discretize);
+  last_stats_ = stats;
+  ++scan_count_;
 }
 
 void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& points,
@@ -103,10 +116,22 @@ void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& points,
   if (labels.size() != points.size())
     throw std::invalid_argument("insertPointCloud: " + std::to_string(points.size()) +
                                 " points but " + std::to_string(labels.size()) + " labels");
-  if (mode_ == UpdateMode::OctoMap)
-    NdtUpdate(*this).runOctoMapLabelled(points, labels.data(), origin, maxrange);
-  else
+  if (mode_ != UpdateMode::OctoMap) {
     NdtUpdate(*this).run(points, labels.data(), origin, maxrange);
+    return;
+  }
+  const double max_range = detail::octoMapMaxRange(maxrange, sensor_model_);
+  if (sensor_model_.min_range_m <= 0.0) {
+    NdtUpdate(*this).runOctoMapLabelled(points, labels.data(), origin, max_range);
+    return;
+  }
+  octomap::Pointcloud kept;
+  std::vector<uint32_t> kept_labels;
+  const size_t closer =
+      detail::keepPointsFromRange(points, labels.data(), origin, sensor_model_.min_range_m, kept, &kept_labels);
+  NdtUpdate(*this).runOctoMapLabelled(kept, kept_labels.data(), origin, max_range);
+  last_stats_.points_in = points.size();
+  last_stats_.points_skipped += closer;
 }
 
 // ---- indices -------------------------------------------------------------------

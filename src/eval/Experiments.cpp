@@ -54,34 +54,13 @@ std::unique_ptr<ClusteredNdtOcTree> makeMap(const MapVariant& variant, double re
   return map;
 }
 
+// The map applies its sensor model's range limits, in every mode.
 void insertScan(ClusteredNdtOcTree& map, const octomap::Pointcloud& points, const std::vector<uint32_t>& labels,
                 const octomap::point3d& origin) {
-  const bool labelled = !labels.empty();
-  if (map.getUpdateMode() != UpdateMode::OctoMap) {
-    if (labelled)
-      map.insertPointCloud(points, labels, origin);
-    else
-      map.insertPointCloud(points, origin);
-    return;
-  }
-  const NdtSensorModel& model = map.getSensorModel();
-  const double min_r2 = model.min_range_m > 0.0 ? model.min_range_m * model.min_range_m : 0.0;
-  octomap::Pointcloud kept;
-  kept.reserve(points.size());
-  std::vector<uint32_t> kept_labels;
-  if (labelled) kept_labels.reserve(labels.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    const octomap::point3d d = points[i] - origin;
-    const double r2 = static_cast<double>(d.x()) * d.x() + static_cast<double>(d.y()) * d.y() +
-                      static_cast<double>(d.z()) * d.z();
-    if (r2 < min_r2) continue;
-    kept.push_back(points[i]);
-    if (labelled) kept_labels.push_back(labels[i]);
-  }
-  if (labelled)
-    map.insertPointCloud(kept, kept_labels, origin, model.max_range_m);
+  if (labels.empty())
+    map.insertPointCloud(points, origin);
   else
-    map.insertPointCloud(kept, origin, model.max_range_m);
+    map.insertPointCloud(points, labels, origin);
 }
 
 DynamicRun runDynamicEvaluation(const std::string& sequence, const MapVariant& variant,

@@ -45,13 +45,14 @@ TEST(CliBasics, EverySubcommandHelpExplainsItsOptionsWithDefaults) {
     }
   }
   const RunResult map = runCndt({"map", "--help"});
-  // The defaults shown are the library's own (the settings structs).
+  // The defaults shown are the settings structs' (the sensor model's with
+  // the KITTI range limits, NdtSensorModel::kitti()).
   auto shownAs = [](const std::string& option, double value) {
     std::ostringstream text;
     text << option << " FLOAT=" << value;
     return text.str();
   };
-  const NdtSensorModel model;
+  const NdtSensorModel model = NdtSensorModel::kitti();
   const ClusteringSettings clustering;
   for (const std::string& shown :
        {std::string("--resolution FLOAT:POSITIVE=0.6"), std::string("--mode TEXT:{octomap,ndt-om,c-ndt-om}=c-ndt-om"),

@@ -6,10 +6,12 @@
 
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
 #include "CliTestSupport.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/SemanticKittiLabels.h"
+#include "cndt_octomap/io/Scan.h"
 
 namespace cndt::test {
 namespace {
@@ -124,7 +126,7 @@ TEST(CliMap, FramesWithAStep) {
 }
 
 // --min-range and --max-range mean the same in every mode: OctoMap's own
-// update knows only a maximum range, so the command drops the near points.
+// update knows only a maximum range, so the tree drops the near points first.
 TEST(CliMap, RangeLimitsCountTheSameInEveryMode) {
   TempDir dir;
   std::string points_line[2];
@@ -197,6 +199,34 @@ TEST(CliMap, ThreadCountDoesNotChangeTheMap) {
   ASSERT_EQ(one.run.exit_code, 0) << describe(one.run);
   ASSERT_EQ(two.run.exit_code, 0) << describe(two.run);
   EXPECT_EQ(readFile(dir.file("one.ot")), readFile(dir.file("two.ot")));
+}
+
+// The tree applies the range limits itself: a library user with cndt map's
+// settings (NdtSensorModel::kitti()) gets cndt map's map, byte for byte.
+TEST(CliMap, TheLibraryWithTheSameSettingsMakesTheSameMap) {
+  TempDir dir;
+  for (const char* mode : {"octomap", "ndt-om", "c-ndt-om"}) {
+    SCOPED_TRACE(mode);
+    const std::string name = std::string(mode) + ".ot";
+    const auto m = mapInput(dir, {kitti00(), "--pose", "identity", "--frames", "0:1", "--mode", mode}, name);
+    ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+    ClusteredNdtOcTree tree(0.6);
+    tree.setUpdateMode(updateModeFromString(mode));
+    tree.setSensorModel(NdtSensorModel::kitti());
+    io::SourceOptions options;
+    options.pose = io::SourceOptions::Pose::Identity;
+    const auto source = io::openScanSource(kitti00(), options);
+    size_t skipped = 0;
+    for (size_t i = 0; i < 2; ++i) {
+      const io::Scan scan = source->read(i);
+      tree.insertPointCloud(scan.points, scan.labels, scan.origin);
+      skipped += tree.lastScanStats().points_skipped;
+    }
+    EXPECT_GT(skipped, 0u);  // points outside 2.5-120 m
+    std::ostringstream bytes;
+    tree.write(bytes);
+    EXPECT_EQ(bytes.str(), readFile(dir.file(name)));
+  }
 }
 
 TEST(CliMap, OctoMapModeEqualsOctoMapsOwnGraph2tree) {

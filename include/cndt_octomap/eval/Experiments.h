@@ -50,11 +50,9 @@ struct RunSettings {
 /// A new empty map set up for the variant.
 std::unique_ptr<ClusteredNdtOcTree> makeMap(const MapVariant& variant, double resolution_m, unsigned threads);
 
-/// Inserts one labelled scan (world frame) as `cndt map` does: in octomap
-/// mode points closer than the sensor model's min_range_m are dropped and
-/// its max_range_m is OctoMap's maxrange (rays of farther points still
-/// clear free space); the NDT modes apply both limits themselves. Labels may
-/// be empty (an unlabelled scan).
+/// Inserts one labelled scan (world frame) as `cndt map` does; the map
+/// applies its sensor model's range limits in every mode. Labels may be
+/// empty (an unlabelled scan).
 void insertScan(ClusteredNdtOcTree& map, const octomap::Pointcloud& points, const std::vector<uint32_t>& labels,
                 const octomap::point3d& origin);
 

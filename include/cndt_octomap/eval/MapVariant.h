@@ -30,7 +30,8 @@ namespace cndt::eval {
 struct MapVariant {
   std::string name;  ///< the spec it was parsed from
   UpdateMode mode = UpdateMode::ClusteredNdtOm;
-  NdtSensorModel sensor_model;
+  /// The evaluation starts from the paper's KITTI range limits, as `cndt map` does.
+  NdtSensorModel sensor_model = NdtSensorModel::kitti();
   ClusteringSettings clustering;
 };
 

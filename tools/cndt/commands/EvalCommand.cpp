@@ -124,7 +124,7 @@ eval::ScanSelection parseFrames(const std::string& text) {
 
 std::vector<eval::MapVariant> parseVariants(const CommonArguments& a) {
   eval::MapVariant base;
-  base.sensor_model = a.sensor.apply(NdtSensorModel{});
+  base.sensor_model = a.sensor.apply(NdtSensorModel::kitti());
   base.clustering = a.clustering.apply(ClusteringSettings{});
   std::vector<eval::MapVariant> out;
   for (const std::string& spec : a.variants) {

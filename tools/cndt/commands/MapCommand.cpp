@@ -80,7 +80,7 @@ std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
     tree->setUpdateMode(updateModeFromString(a.mode));
   }
   const bool keep = !a.update.empty();
-  tree->setSensorModel(a.sensor.apply(keep ? tree->getSensorModel() : NdtSensorModel{}));
+  tree->setSensorModel(a.sensor.apply(keep ? tree->getSensorModel() : NdtSensorModel::kitti()));
   tree->setClusteringSettings(a.clustering.apply(keep ? tree->getClusteringSettings() : ClusteringSettings{}));
   tree->setThreadCount(a.threads.threads());
   return tree;
@@ -118,44 +118,6 @@ std::vector<Input> openInputs(const MapArguments& a) {
 
 // ---- step 3: one scan ------------------------------------------------------------
 
-// OctoMap mode takes OcTree's update as it is, which knows only a maximum
-// range; the minimum range is applied here so that --min-range means the
-// same in every mode.
-void dropPointsCloserThan(io::Scan& scan, double min_range_m, size_t& dropped) {
-  if (min_range_m <= 0.0) return;
-  const double min_r2 = min_range_m * min_range_m;
-  octomap::Pointcloud kept;
-  kept.reserve(scan.points.size());
-  std::vector<uint32_t> labels;
-  const bool labelled = !scan.labels.empty();
-  for (size_t i = 0; i < scan.points.size(); ++i) {
-    const octomap::point3d d = scan.points[i] - scan.origin;
-    if (static_cast<double>(d.x()) * d.x() + static_cast<double>(d.y()) * d.y() +
-            static_cast<double>(d.z()) * d.z() <
-        min_r2) {
-      ++dropped;
-      continue;
-    }
-    kept.push_back(scan.points[i]);
-    if (labelled) labels.push_back(scan.labels[i]);
-  }
-  scan.points = std::move(kept);
-  scan.labels = std::move(labels);
-}
-
-size_t countPointsBeyond(const io::Scan& scan, double max_range_m) {
-  const double max_r2 = max_range_m * max_range_m;
-  size_t n = 0;
-  for (size_t i = 0; i < scan.points.size(); ++i) {
-    const octomap::point3d d = scan.points[i] - scan.origin;
-    if (static_cast<double>(d.x()) * d.x() + static_cast<double>(d.y()) * d.y() +
-            static_cast<double>(d.z()) * d.z() >
-        max_r2)
-      ++n;
-  }
-  return n;
-}
-
 void insertScan(ClusteredNdtOcTree& tree, Input& in, io::Scan scan, Totals& totals) {
   totals.points_read += scan.points.size() + scan.skipped_nonfinite;
   totals.points_nonfinite += scan.skipped_nonfinite;
@@ -169,28 +131,13 @@ void insertScan(ClusteredNdtOcTree& tree, Input& in, io::Scan scan, Totals& tota
     return;
   }
   const auto start = std::chrono::steady_clock::now();
-  const bool labelled = !scan.labels.empty();
-  if (tree.getUpdateMode() == UpdateMode::OctoMap) {
-    const NdtSensorModel& model = tree.getSensorModel();
-    size_t closer = 0;
-    dropPointsCloserThan(scan, model.min_range_m, closer);
-    // Points beyond the maximum range are no hits; OctoMap still clears
-    // free space along their rays up to that range.
-    const size_t beyond = countPointsBeyond(scan, model.max_range_m);
-    if (labelled)
-      tree.insertPointCloud(scan.points, scan.labels, scan.origin, model.max_range_m);
-    else
-      tree.insertPointCloud(scan.points, scan.origin, model.max_range_m);
-    totals.points_out_of_range += closer + beyond;
-    totals.points_used += scan.points.size() - beyond;
-  } else {
-    if (labelled)
-      tree.insertPointCloud(scan.points, scan.labels, scan.origin);
-    else
-      tree.insertPointCloud(scan.points, scan.origin);
-    totals.points_used += tree.lastScanStats().points_used;
-    totals.points_out_of_range += tree.lastScanStats().points_skipped;
-  }
+  // The tree applies the range limits, in every mode.
+  if (!scan.labels.empty())
+    tree.insertPointCloud(scan.points, scan.labels, scan.origin);
+  else
+    tree.insertPointCloud(scan.points, scan.origin);
+  totals.points_used += tree.lastScanStats().points_used;
+  totals.points_out_of_range += tree.lastScanStats().points_skipped;
   totals.update_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++totals.scans_inserted;
 }

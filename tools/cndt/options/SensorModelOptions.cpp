@@ -43,7 +43,7 @@ void SensorModelOptions::addTo(CLI::App& app) {
       "NDT-OM's per-scan evidence. With --update the map's saved values are kept unless given here.");
   g.add_flag("--paper", paper_,
                              "Start from the reference's experiment settings (symmetric log-odds clamp "
-                             "+-255) instead of the library defaults; options below still override");
+                             "+-255) instead of this command's defaults; options below still override");
   bind(g, "--eta", &NdtSensorModel::eta,
        "Strength of the free evidence of a ray through a Gaussian, in [0, 0.5]: p = 0.5 - eta*h*(1-e)");
   bind(g, "--prob-hit", &NdtSensorModel::prob_hit,
@@ -62,7 +62,9 @@ void SensorModelOptions::addTo(CLI::App& app) {
        "Points a cell needs before the ray model uses its Gaussian (>= 2)");
   bind(g, "--eigenvalue-ratio", &NdtSensorModel::eigenvalue_ratio,
        "Covariance eigenvalues are raised to at least lambda_max / this (>= 1)");
-  bind(g, "--min-range", &NdtSensorModel::min_range_m, "Points closer to the sensor are dropped (m)");
+  bind(g, "--min-range", &NdtSensorModel::min_range_m,
+       "Points closer to the sensor are dropped (m). The defaults of both ranges are the paper's KITTI "
+       "setting (NdtSensorModel::kitti()); the library's own drop no point");
   bind(g, "--max-range", &NdtSensorModel::max_range_m,
        "Points farther from the sensor are dropped (m); in octomap mode their rays still clear free space "
        "up to this range, as OctoMap's maxrange does");

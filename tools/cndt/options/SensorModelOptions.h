@@ -2,8 +2,9 @@
 // Command-line options of the NDT-OM sensor model (cndt::NdtSensorModel),
 // reusable by every subcommand that builds or updates maps.
 //
-// Options are applied on top of a base model: the library defaults for a new
-// map, the saved model for `--update`; `--paper` first replaces the base with
+// Options are applied on top of a base model: NdtSensorModel::kitti() (the
+// library defaults with the KITTI range limits) for a new map, the saved
+// model for `--update`; `--paper` first replaces the base with
 // NdtSensorModel::paper(). Only options given on the command line change
 // the base, so an updated map keeps its saved settings unless overridden.
 
@@ -39,7 +40,7 @@ class SensorModelOptions {
   template <typename T>
   void bind(CLI::App& group, const std::string& name, T NdtSensorModel::*field, const std::string& help);
 
-  NdtSensorModel values_;  // what the options parse into; starts at the library defaults
+  NdtSensorModel values_ = NdtSensorModel::kitti();  // what the options parse into; their defaults
   bool paper_ = false;
   bool no_scan_gaussian_ = false;
   bool decisive_by_likelihood_ = false;
