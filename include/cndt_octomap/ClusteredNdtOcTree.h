@@ -3,7 +3,8 @@
 // OctoMap's own update, NDT-OM, or C-NDT-OM (DESIGN.md s.3-5).
 //
 // Code written against OcTree keeps working: iterators, search, castRay,
-// updateNode, insertPointCloud, isNodeOccupied, write/read, writeBinary.
+// updateNode, insertPointCloud, isNodeOccupied, write/read, writeBinary,
+// and every call that passes an octomap::OcTreeNode* back.
 // Labels, Gaussians and clusters are an addition. The OcTree-style calls
 // that update single cells (updateNode, insertRay, setNodeValue) keep
 // OctoMap's own model and parameters in every mode.
@@ -135,6 +136,70 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   std::istream& readData(std::istream& s) override;
   std::ostream& writeData(std::ostream& s) const override;
 
+  // ---- OcTree's node API, with octomap::OcTreeNode* --------------------------------
+  // Code written for OcTree holds nodes as octomap::OcTreeNode* (what
+  // search() and the iterators give an OcTree user) and passes them back.
+  // Every node of this tree is a ClusteredNdtOcTreeNode, so these overloads
+  // take the base pointer; it must be a node of this tree, as in OcTree.
+  using Base = octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>;
+  using Base::createNodeChild;
+  using Base::getNodeChild;
+  using Base::integrateHit;
+  using Base::integrateMiss;
+  using Base::nodeChildExists;
+  using Base::nodeHasChildren;
+  using Base::nodeToMaxLikelihood;
+  using Base::pruneNode;
+  using Base::readBinaryNode;
+  using Base::updateNodeLogOdds;
+  using Base::writeBinaryNode;
+  ClusteredNdtOcTreeNode* createNodeChild(octomap::OcTreeNode* node, unsigned int child_idx) {
+    return createNodeChild(own(node), child_idx);
+  }
+  ClusteredNdtOcTreeNode* getNodeChild(octomap::OcTreeNode* node, unsigned int child_idx) const {
+    return getNodeChild(own(node), child_idx);
+  }
+  const ClusteredNdtOcTreeNode* getNodeChild(const octomap::OcTreeNode* node,
+                                             unsigned int child_idx) const {
+    return getNodeChild(own(node), child_idx);
+  }
+  bool nodeChildExists(const octomap::OcTreeNode* node, unsigned int child_idx) const {
+    return nodeChildExists(own(node), child_idx);
+  }
+  bool nodeHasChildren(const octomap::OcTreeNode* node) const { return nodeHasChildren(own(node)); }
+  bool isNodeCollapsible(const octomap::OcTreeNode* node) const { return isNodeCollapsible(own(node)); }
+  void expandNode(octomap::OcTreeNode* node) { expandNode(own(node)); }
+  bool pruneNode(octomap::OcTreeNode* node) { return pruneNode(own(node)); }
+  void integrateHit(octomap::OcTreeNode* node) const { integrateHit(own(node)); }
+  void integrateMiss(octomap::OcTreeNode* node) const { integrateMiss(own(node)); }
+  void updateNodeLogOdds(octomap::OcTreeNode* node, const float& update) const {
+    updateNodeLogOdds(own(node), update);
+  }
+  void nodeToMaxLikelihood(octomap::OcTreeNode* node) const { nodeToMaxLikelihood(own(node)); }
+  void nodeToMaxLikelihood(octomap::OcTreeNode& node) const { nodeToMaxLikelihood(own(&node)); }
+  std::istream& readBinaryNode(std::istream& s, octomap::OcTreeNode* node) {
+    return readBinaryNode(s, own(node));
+  }
+  std::ostream& writeBinaryNode(std::ostream& s, const octomap::OcTreeNode* node) const {
+    return writeBinaryNode(s, own(node));
+  }
+  /// Deletes a child and everything below it. Unlike OcTreeBaseImpl's own,
+  /// which leaves the cell and cluster indices naming freed nodes, cells with
+  /// a payload below it leave the indices and their clusters first.
+  void deleteNodeChild(ClusteredNdtOcTreeNode* node, unsigned int child_idx);
+  void deleteNodeChild(octomap::OcTreeNode* node, unsigned int child_idx) {
+    deleteNodeChild(own(node), child_idx);
+  }
+  /// OcTree's: expands a pruned inner node into eight children of its value.
+  /// Throws std::invalid_argument for a cell with a payload: such a cell is a
+  /// leaf at the finest level, which OcTree's documentation says not to
+  /// expand (its children would lie below the key resolution), and copying
+  /// the payload eightfold would multiply its point counts.
+  void expandNode(ClusteredNdtOcTreeNode* node) override;
+  /// Pruning collapses only payload-free leaves: a Gaussian, labels or a
+  /// cluster membership must never be merged away or copied eightfold.
+  bool isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const override;
+
   // ---- OcTree overrides ---------------------------------------------------------
   /// Nodes and payloads, plus the cluster and cell indices.
   size_t memoryUsage() const override;
@@ -160,12 +225,14 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
   struct Internals;  // cell index and scan scratch space (src/core)
 
- protected:
-  /// Pruning collapses only payload-free leaves: a Gaussian, labels or a
-  /// cluster membership must never be merged away or copied eightfold.
-  bool isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const override;
-
  private:
+  static ClusteredNdtOcTreeNode* own(octomap::OcTreeNode* node) {
+    return static_cast<ClusteredNdtOcTreeNode*>(node);
+  }
+  static const ClusteredNdtOcTreeNode* own(const octomap::OcTreeNode* node) {
+    return static_cast<const ClusteredNdtOcTreeNode*>(node);
+  }
+
   friend class NdtUpdate;
   friend class ClusterUpdate;
   friend std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream&, const std::string&);

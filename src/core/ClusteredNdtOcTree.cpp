@@ -104,8 +104,7 @@ void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& scan,
   stats.points_skipped += detail::countPointsBeyond(*points, sensor_origin, max_range);
   stats.points_used = stats.points_in - stats.points_skipped;
   if (this->keyrays.empty()) this->keyrays.resize(1);
-  octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud(*points, sensor_origin, max_range,
-                                                                   lazy_eval, discretize);
+  Base::insertPointCloud(*points, sensor_origin, max_range, lazy_eval, discretize);
   last_stats_ = stats;
   ++scan_count_;
 }
@@ -193,7 +192,7 @@ void ClusteredNdtOcTree::deleteChildren(ClusteredNdtOcTreeNode* node) {
   for (unsigned i = 0; i < 8; ++i) {
     if (!this->nodeChildExists(node, i)) continue;
     deleteChildren(this->getNodeChild(node, i));
-    this->deleteNodeChild(node, i);
+    Base::deleteNodeChild(node, i);
   }
   delete[] node->children;
   node->children = nullptr;
@@ -212,7 +211,7 @@ bool ClusteredNdtOcTree::deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsig
   ClusteredNdtOcTreeNode* child = this->getNodeChild(node, pos);
   if (!deleteNodeRecursive(child, depth + 1, max_depth, key)) return false;
   deleteChildren(child);
-  this->deleteNodeChild(node, pos);
+  Base::deleteNodeChild(node, pos);
   if (!this->nodeHasChildren(node)) {
     delete[] node->children;
     node->children = nullptr;
@@ -234,8 +233,44 @@ bool ClusteredNdtOcTree::deleteNode(double x, double y, double z, unsigned int d
                     depth);
 }
 
+void ClusteredNdtOcTree::deleteNodeChild(ClusteredNdtOcTreeNode* node, unsigned int child_idx) {
+  ClusteredNdtOcTreeNode* child = this->getNodeChild(node, child_idx);
+  // The payload cells below the child leave the cell index and their
+  // clusters first. The index maps keys to nodes, so their keys are found
+  // by one pass over it, and only when the subtree holds a payload at all.
+  std::vector<const ClusteredNdtOcTreeNode*> doomed;
+  std::vector<const ClusteredNdtOcTreeNode*> stack{child};
+  while (!stack.empty()) {
+    const ClusteredNdtOcTreeNode* n = stack.back();
+    stack.pop_back();
+    if (n->hasPayload()) doomed.push_back(n);
+    for (unsigned i = 0; i < 8; ++i)
+      if (this->nodeChildExists(n, i)) stack.push_back(this->getNodeChild(n, i));
+  }
+  if (!doomed.empty()) {
+    std::sort(doomed.begin(), doomed.end());
+    std::vector<octomap::OcTreeKey> keys;
+    internals_->cells.forEach([&](uint64_t packed, ClusteredNdtOcTreeNode* n) {
+      if (std::binary_search(doomed.begin(), doomed.end(), n)) keys.push_back(detail::unpackKey(packed));
+    });
+    for (const auto& k : keys) NdtUpdate::forgetCell(*this, k);
+  }
+  // OcTreeBaseImpl's deleteNodeChild frees the child alone: its own children
+  // would be leaked (and trip ~OcTreeDataNode's assertion). Free them first.
+  deleteChildren(child);
+  Base::deleteNodeChild(node, child_idx);
+}
+
+void ClusteredNdtOcTree::expandNode(ClusteredNdtOcTreeNode* node) {
+  if (node->hasPayload())
+    throw std::invalid_argument(
+        "expandNode: the node is a map cell with a payload (a leaf at the finest level); only pruned "
+        "inner nodes can be expanded");
+  Base::expandNode(node);
+}
+
 bool ClusteredNdtOcTree::isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const {
-  if (!octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::isNodeCollapsible(node)) return false;
+  if (!Base::isNodeCollapsible(node)) return false;
   for (unsigned i = 0; i < 8; ++i)
     if (this->getNodeChild(node, i)->hasPayload()) return false;
   return true;
