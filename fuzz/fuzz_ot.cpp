@@ -1,4 +1,5 @@
-// The native .ot reader, directly and through OctoMap's factory.
+// The map reader (native .ot, OctoMap's .bt and octomap::OcTree .ot),
+// directly and through OctoMap's factory.
 #include <octomap/AbstractOcTree.h>
 
 #include <memory>

@@ -26,6 +26,9 @@ for mode in octomap ndt-om c-ndt-om; do
   "$cndt" map "$data/semantickitti-tiny/sequences/00" --pose identity --mode "$mode" \
     --resolution 0.5 --quiet -o "$out/fuzz_ot/tiny-$mode.ot" > /dev/null
 done
+# OctoMap's own map files, which the reader opens too: a .bt and its export.
+seed fuzz_ot "$data/octomap/geb079.bt" ""
+"$cndt" export "$out/fuzz_ot/tiny-octomap.ot" -o "$out/fuzz_ot/tiny-octomap.bt" -q > /dev/null
 if [ -d "$regression" ]; then
   for dir in "$regression"/*/; do
     t=$(basename "$dir")

@@ -21,6 +21,7 @@ cndt_add_test(test_semantic_kitti_labels SOURCES test_semantic_kitti_labels.cpp 
 cndt_add_test(test_ndt_model SOURCES test_ndt_model.cpp LIBS cndt_octomap cndt_octomap_io)
 cndt_add_test(test_octomap_mode SOURCES test_octomap_mode.cpp LIBS cndt_octomap cndt_octomap_io)
 cndt_add_test(test_tree_io SOURCES test_tree_io.cpp LIBS cndt_octomap cndt_octomap_io)
+cndt_add_test(test_octomap_files SOURCES test_octomap_files.cpp LIBS cndt_octomap)
 cndt_add_test(test_octree_node_api SOURCES test_octree_node_api.cpp LIBS cndt_octomap)
 cndt_add_test(test_range_limits SOURCES test_range_limits.cpp LIBS cndt_octomap)
 cndt_add_test(test_tree_copy SOURCES test_tree_copy.cpp LIBS cndt_octomap)

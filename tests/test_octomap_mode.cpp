@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <sstream>
 
+#include "FileBytes.h"
 #include "TempDir.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/io/KittiFormat.h"
@@ -66,21 +68,60 @@ TEST_P(OctoMapModeOnKitti, EqualsOcTreeNodeForNodeAndByteForByte) {
   expectSameNodes(tree, reference);
   EXPECT_EQ(tree.payloadCellCount(), 0u);  // unlabelled OctoMap mode stores no payload
   EXPECT_EQ(binaryOf(tree), binaryOf(reference));
-  // writeBinary: OcTree prunes and thresholds itself first; ours writes the
-  // same bytes and leaves the map as it was.
-  const ClusteredNdtOcTree before(tree);
+  // writeBinary thresholds and prunes the map, then writes it, as OcTree's
+  // does: the same bytes, and the same tree afterwards.
+  const size_t unpruned = binaryOf(tree).size();
   std::ostringstream ours, theirs;
   tree.writeBinary(ours);
-  octomap::OcTree reference_copy(reference);
-  reference_copy.writeBinary(theirs);
+  reference.writeBinary(theirs);
   EXPECT_EQ(ours.str(), theirs.str());
-  // Thresholding let OcTree collapse nodes: the pruned file is smaller.
-  EXPECT_LT(ours.str().size(), binaryOf(tree).size());
-  EXPECT_TRUE(tree == before);
+  EXPECT_LT(ours.str().size(), unpruned);  // thresholding let nodes collapse
   expectSameNodes(tree, reference);
 }
 
 INSTANTIATE_TEST_SUITE_P(WithAndWithoutDiscretize, OctoMapModeOnKitti, ::testing::Bool());
+
+// OctoMap's own ray test: rays from near the origin to a 2 m sphere, then
+// writeBinary. The node counts after it are OcTree's; in the NDT modes the
+// map is left as it is (its log-odds are the evidence later scans build on).
+template <class Tree>
+void castSphereRays(Tree& tree) {
+  const octomap::point3d origin(0.01f, 0.01f, 0.02f);
+  octomap::point3d surface(2.01f, 0.01f, 0.01f);
+  for (int i = 0; i < 72; ++i) {
+    for (int j = 0; j < 72; ++j) {
+      tree.insertRay(origin, origin + surface);
+      surface.rotate_IP(0, 0, 5.0 * M_PI / 180.0);
+    }
+    surface.rotate_IP(0, 5.0 * M_PI / 180.0, 0);
+  }
+}
+
+TEST(OctoMapMode, WriteBinaryLeavesTheTreeOcTreeWouldHave) {
+  octomap::OcTree reference(0.05);
+  castSphereRays(reference);
+  for (UpdateMode mode : {UpdateMode::OctoMap, UpdateMode::NdtOm, UpdateMode::ClusteredNdtOm}) {
+    SCOPED_TRACE(toString(mode));
+    ClusteredNdtOcTree tree(0.05);
+    tree.setUpdateMode(mode);
+    castSphereRays(tree);  // insertRay is OctoMap's update in every mode
+    expectSameNodes(tree, reference);
+    const ClusteredNdtOcTree before(tree);
+    test::TempDir dir;
+    octomap::OcTree written(reference);
+    ASSERT_TRUE(written.writeBinary(dir.file("octree.bt")));
+    ASSERT_TRUE(tree.writeBinary(dir.file("ours.bt")));
+    EXPECT_EQ(test::readFile(dir.file("ours.bt")), test::readFile(dir.file("octree.bt")));
+    ASSERT_LT(written.size(), reference.size());
+    if (mode == UpdateMode::OctoMap) {
+      EXPECT_EQ(tree.size(), written.size());
+      EXPECT_EQ(tree.getNumLeafNodes(), written.getNumLeafNodes());
+      expectSameNodes(tree, written);
+    } else {
+      EXPECT_TRUE(tree == before);
+    }
+  }
+}
 
 TEST(OctoMapMode, EqualsOcTreeOnTheOctoMapScanDat) {
   const io::Scan scan = io::XyzSource(test::dataPath("octomap/scan.dat.bz2")).read(0);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "TempDir.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/SemanticKittiLabels.h"
 
@@ -103,6 +104,48 @@ void countRecurs(const Tree& tree, const octomap::OcTreeNode* node, unsigned dep
   if (!tree.nodeHasChildren(node)) return;
   for (unsigned i = 0; i < 8; ++i)
     if (tree.nodeChildExists(node, i)) countRecurs(tree, tree.getNodeChild(node, i), depth + 1, per_depth);
+}
+
+// Expands every pruned leaf above `depth` that a leaf iterator visits, one
+// level per pass, as a user expanding part of a map would.
+template <class Tree>
+size_t expandLeavesAbove(Tree& tree, unsigned depth) {
+  size_t expanded = 0;
+  for (;;) {
+    std::vector<octomap::OcTreeNode*> pruned;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+      if (it.getDepth() < depth) pruned.push_back(&*it);
+    if (pruned.empty()) return expanded;
+    for (octomap::OcTreeNode* node : pruned) tree.expandNode(node);
+    expanded += pruned.size();
+  }
+}
+
+TEST(OcTreeNodeApi, IteratorWalksThatExpandNodesMatchOcTree) {
+  const std::string bt = test::dataPath("octomap/geb079.bt");
+  octomap::OcTree reference(bt);
+  ClusteredNdtOcTree tree(bt);
+  ASSERT_GT(reference.size(), 1000u);
+  ASSERT_EQ(tree.size(), reference.size());
+  const size_t expanded = expandLeavesAbove(reference, 15);
+  EXPECT_GT(expanded, 100u);
+  EXPECT_EQ(expandLeavesAbove(tree, 15), expanded);
+  ASSERT_EQ(tree.size(), reference.size());
+  std::vector<size_t> ours(17, 0), theirs(17, 0);
+  countRecurs(tree, tree.getRoot(), 0, ours);
+  countRecurs(reference, reference.getRoot(), 0, theirs);
+  EXPECT_EQ(ours, theirs);
+  auto a = tree.begin_leafs();
+  auto b = reference.begin_leafs();
+  for (; a != tree.end_leafs() && b != reference.end_leafs(); ++a, ++b) {
+    ASSERT_EQ(a.getKey(), b.getKey());
+    ASSERT_EQ(a.getDepth(), b.getDepth());
+    ASSERT_EQ(a->getLogOdds(), b->getLogOdds());
+  }
+  EXPECT_TRUE(a == tree.end_leafs() && b == reference.end_leafs());
+  tree.prune();
+  reference.prune();
+  EXPECT_EQ(tree.size(), reference.size());
 }
 
 // A cell with a payload (here labels from a labelled OctoMap-mode scan)

@@ -150,8 +150,8 @@ TEST(TreePruning, ExpandDoesNotMultiplyCounts) {
   EXPECT_EQ(tree.payloadCellCount(), payloads);
 }
 
-TEST(TreeExport, WritingNeverModifiesTheMap) {
-  const ClusteredNdtOcTree tree = sceneMap(3);
+TEST(TreeExport, WritingNeverModifiesAnNdtMap) {
+  ClusteredNdtOcTree tree = sceneMap(3);  // writeBinary thresholds and prunes in OctoMap mode only
   const ClusteredNdtOcTree before(tree);
   test::TempDir dir;
   tree.write(dir.file("a.ot"));

@@ -141,22 +141,19 @@ TEST(TreeIo, CorruptBytesAreDetected) {
   }
 }
 
+// An octomap::OcTree .ot loads (occupancy only: tests/test_octomap_files.cpp);
+// another tree type's is named in the error.
 TEST(TreeIo, AnotherTreeTypeIsNamedInTheError) {
   test::TempDir dir;
-  octomap::OcTree plain(0.1);
-  plain.updateNode(octomap::point3d(1, 1, 1), true);
-  plain.write(dir.file("plain.ot"));
   octomap::ColorOcTree color(0.1);
   color.updateNode(octomap::point3d(1, 1, 1), true);
   color.write(dir.file("color.ot"));
-  for (const auto& [file, type] : {std::pair<std::string, std::string>{"plain.ot", "OcTree"},
-                                   {"color.ot", "ColorOcTree"}}) {
-    try {
-      ClusteredNdtOcTree t(dir.file(file));
-      ADD_FAILURE() << file << " loaded";
-    } catch (const MapFormatError& e) {
-      EXPECT_NE(std::string(e.what()).find(type), std::string::npos) << e.what();
-    }
+  try {
+    ClusteredNdtOcTree t(dir.file("color.ot"));
+    ADD_FAILURE() << "color.ot loaded";
+  } catch (const MapFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("ColorOcTree"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir.file("color.ot")), std::string::npos) << e.what();
   }
   writeFile(dir.file("text.ot"), "hello\nworld\n");
   EXPECT_THROW(ClusteredNdtOcTree t(dir.file("text.ot")), MapFormatError);
@@ -172,10 +169,10 @@ TEST(TreeIo, WriteIntoAMissingFolderThrowsAndWritesNothing) {
 
 TEST(TreeIo, BinaryExportReadsBackAsOcTree) {
   test::TempDir dir;
-  const ClusteredNdtOcTree tree = labelledMap();
+  ClusteredNdtOcTree tree = labelledMap();
   const ClusteredNdtOcTree before(tree);
   ASSERT_TRUE(tree.writeBinary(dir.file("map.bt")));
-  EXPECT_TRUE(tree == before);  // exporting never modifies the map
+  EXPECT_TRUE(tree == before);  // in the NDT modes writeBinary leaves the map as it is
   octomap::OcTree reference(0.1);
   ASSERT_TRUE(reference.readBinary(dir.file("map.bt")));
   EXPECT_DOUBLE_EQ(reference.getResolution(), 0.3517);

@@ -3,8 +3,8 @@
 // OctoMap's own update, NDT-OM, or C-NDT-OM (DESIGN.md s.3-5).
 //
 // Code written against OcTree keeps working: iterators, search, castRay,
-// updateNode, insertPointCloud, isNodeOccupied, write/read, writeBinary,
-// and every call that passes an octomap::OcTreeNode* back.
+// updateNode, insertPointCloud, isNodeOccupied, write/read, readBinary,
+// writeBinary, and every call that passes an octomap::OcTreeNode* back.
 // Labels, Gaussians and clusters are an addition. The OcTree-style calls
 // that update single cells (updateNode, insertRay, setNodeValue) keep
 // OctoMap's own model and parameters in every mode.
@@ -31,6 +31,10 @@
 
 namespace cndt {
 
+namespace detail {
+struct OctoMapHeader;
+}
+
 /// What the last insertPointCloud did (for progress output and benchmarks).
 struct ScanUpdateStats {
   size_t points_in = 0;          ///< points given
@@ -56,10 +60,14 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
   /// An empty map; update mode ClusteredNdtOm, default settings.
   explicit ClusteredNdtOcTree(double resolution);
-  /// Loads a native .ot file written by write(). Throws cndt::FileError if it
-  /// cannot be opened and cndt::MapFormatError if it is not a
-  /// ClusteredNdtOcTree map or is truncated or corrupt.
-  explicit ClusteredNdtOcTree(const std::string& ot_file);
+  /// Loads a map file: a native .ot written by write() (mode, settings,
+  /// payloads and clusters as saved), or one of OctoMap's own: a .bt (as
+  /// OcTree(filename) reads it) or an octomap::OcTree .ot. Those hold
+  /// occupancy only; they load in OctoMap mode, without payloads, and can be
+  /// continued in any mode. Throws cndt::FileError if the file cannot be
+  /// opened and cndt::MapFormatError if it is none of these, or truncated or
+  /// corrupt (where OcTree(filename) prints and leaves the tree empty).
+  explicit ClusteredNdtOcTree(const std::string& filename);
   ClusteredNdtOcTree(const ClusteredNdtOcTree& rhs);
   ClusteredNdtOcTree& operator=(const ClusteredNdtOcTree& rhs);
   ~ClusteredNdtOcTree() override;
@@ -113,20 +121,39 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   size_t payloadCellCount() const;
 
   // ---- files ------------------------------------------------------------------
-  using octomap::AbstractOcTree::write;
-  /// Writes the native .ot crash-safely (temporary file + rename); throws
-  /// cndt::FileError on failure. Returns true (OcTree's signature).
+  // Errors are typed exceptions where OcTree prints and returns false: the
+  // bool results are OcTree's signatures and are always true.
+
+  /// Writes the native .ot (AbstractOcTree::write's header, then writeData).
+  /// An empty map's header says size 1, so that AbstractOcTree::read, which
+  /// reads the data of a non-empty tree only, restores its mode and settings.
+  bool write(std::ostream& s) const;
+  /// The same, crash-safely (temporary file + rename); throws cndt::FileError.
   bool write(const std::string& filename) const;
-  /// The .bt OcTree::writeBinary would write (maximum-likelihood, pruned),
-  /// without modifying this map (OcTree's own writeBinary prunes and
-  /// thresholds the live tree). Crash-safe for files.
-  bool writeBinary(const std::string& filename) const;
-  bool writeBinary(std::ostream& s) const;
+  /// The .bt OcTree::writeBinary writes (maximum likelihood, pruned, tree id
+  /// "OcTree"), byte for byte. In OctoMap mode it then thresholds and prunes
+  /// this map as OcTree's does (toMaxLikelihood, prune; cells with a payload
+  /// are never collapsed), so the live tree is OcTree's too. In the NDT modes
+  /// the map is left as it is: its log-odds are the evidence later scans
+  /// build on. Crash-safe for files; throws cndt::FileError.
+  bool writeBinary(const std::string& filename);
+  bool writeBinary(std::ostream& s);
   /// The .bt of the tree as it is (OcTree::writeBinaryConst), with the tree
   /// id "OcTree" so that every OctoMap tool reads it as the occupancy map it
-  /// is. Crash-safe for files.
+  /// is. Never modifies the map. Crash-safe for files.
   bool writeBinaryConst(const std::string& filename) const;
   bool writeBinaryConst(std::ostream& s) const;
+  /// Reads a .bt as OcTree::readBinary does (tree id "OcTree", or this
+  /// tree's): occupied and free cells at OctoMap's clamping thresholds, no
+  /// payloads, no clusters, scan count 0; the update mode and settings stay
+  /// as they are. Throws cndt::FileError (cannot open) or
+  /// cndt::MapFormatError (not a .bt, another tree's, truncated, corrupt),
+  /// and then leaves the map as it was.
+  bool readBinary(const std::string& filename);
+  bool readBinary(std::istream& s);
+  /// OccupancyOcTreeBase's .bt node reader, with checks (depth, truncation:
+  /// cndt::MapFormatError, the tree left empty).
+  std::istream& readBinaryData(std::istream& s) override;
   /// Native .ot payload stream: a header block (format version, mode, all
   /// settings, cluster ids) then the nodes. readData throws
   /// cndt::MapFormatError on truncated or corrupt data and leaves the tree
@@ -237,6 +264,14 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   friend class ClusterUpdate;
   friend std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream&, const std::string&);
   void readOtStream(std::istream& in, const std::string& source);
+  // OctoMap's formats (OctoMapFormats.cpp).
+  void readBinaryBody(std::istream& s, const detail::OctoMapHeader& h);
+  void readBinaryNodeChecked(std::istream& s, ClusteredNdtOcTreeNode* node, unsigned depth, size_t& nodes);
+  void readOcTreeBody(std::istream& s, const detail::OctoMapHeader& h);
+  void readOcTreeNode(std::istream& s, ClusteredNdtOcTreeNode* node, unsigned depth, size_t& nodes);
+  void adoptNodes(ClusteredNdtOcTree& fresh, double resolution);
+  bool writePrunedBinary(std::ostream& s) const;
+  void thresholdAndPruneForBinary();
   void rebuildIndices();
   bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
                            const octomap::OcTreeKey& key);

@@ -1,5 +1,5 @@
 # The core: node, tree, sensor models and cluster index. No file formats
-# beyond OctoMap's own .ot streams, no PCL, no CLI.
+# beyond OctoMap's own .ot and .bt streams, no PCL, no CLI.
 set(CNDT_CORE_SOURCES
   AtomicFile.cpp
   BinaryStream.cpp
@@ -13,6 +13,8 @@ set(CNDT_CORE_SOURCES
   Membership.cpp
   NdtMoments.cpp
   NdtUpdate.cpp
+  OctoMapFormats.cpp
+  OctoMapHeader.cpp
   RangeLimits.cpp
   SemanticKittiLabels.cpp
   Settings.cpp

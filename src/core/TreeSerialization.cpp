@@ -31,6 +31,7 @@
 #include "BinaryStream.h"
 #include "CellSerialization.h"
 #include "NdtUpdate.h"
+#include "OctoMapHeader.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/AtomicFile.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
@@ -42,7 +43,6 @@ namespace {
 constexpr char kMagic[8] = {'C', 'N', 'D', 'T', 'O', 'M', '\r', '\n'};
 constexpr char kTrailer[4] = {'E', 'N', 'D', '\n'};
 constexpr uint32_t kFormatVersion = 1;
-const char* const kOctomapHeader = "# Octomap OcTree file";
 
 void writeSettings(detail::BinaryWriter& w, const NdtSensorModel& m) {
   w.put(m.eta);
@@ -131,53 +131,6 @@ ClusteringSettings readClustering(detail::BinaryReader& r) {
   return c;
 }
 
-// Reads OctoMap's text header without printing (OctoMap's own reader
-// reports through its logging macros).
-struct OtHeader {
-  std::string id;
-  unsigned long long size = 0;
-  double res = 0.0;
-};
-
-OtHeader readOtHeader(std::istream& s) {
-  std::string line;
-  if (!std::getline(s, line) || line.compare(0, std::strlen(kOctomapHeader), kOctomapHeader) != 0)
-    throw MapFormatError("not an OctoMap .ot file (first line is not \"" +
-                         std::string(kOctomapHeader) + "\")");
-  OtHeader h;
-  bool data = false;
-  for (int lines = 0; lines < 1000 && std::getline(s, line); ++lines) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::string token;
-    ls >> token;
-    if (token == "data") {
-      data = true;
-      break;
-    }
-    if (token == "id") ls >> h.id;
-    else if (token == "size") ls >> h.size;
-    else if (token == "res") ls >> h.res;
-    if (ls.fail()) throw MapFormatError("malformed .ot header line \"" + line + "\"");
-  }
-  if (!data) throw MapFormatError("truncated .ot header (no \"data\" line)");
-  if (h.id.empty()) throw MapFormatError(".ot header has no tree id");
-  if (!(h.res > 0.0) || !std::isfinite(h.res)) throw MapFormatError(".ot header has an invalid resolution");
-  return h;
-}
-
-// The header AbstractOccupancyOcTree::writeBinaryConst writes, with the
-// tree id of the occupancy map the .bt holds.
-void writeBinaryHeader(std::ostream& s, size_t size, double res) {
-  s << "# Octomap OcTree binary file"
-    << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n";
-  s << "id OcTree\n";
-  s << "size " << size << "\n";
-  s << "res " << res << "\n";
-  s << "data\n";
-}
-
 }  // namespace
 
 // ---- writing -------------------------------------------------------------------
@@ -225,9 +178,19 @@ std::ostream& ClusteredNdtOcTree::writeData(std::ostream& s) const {
   return s;
 }
 
+bool ClusteredNdtOcTree::write(std::ostream& s) const {
+  // AbstractOcTree::write's header, except that an empty map says "size 1":
+  // AbstractOcTree::read calls readData only for a size above 0, and the
+  // data block holds the mode and settings an empty map must keep too. Its
+  // node count is the one the data block stores; readers take it from there.
+  detail::writeOctoMapHeader(s, false, getTreeType(), std::max<size_t>(this->size(), 1), this->getResolution());
+  writeData(s);
+  return static_cast<bool>(s);
+}
+
 bool ClusteredNdtOcTree::write(const std::string& filename) const {
   writeFileAtomically(filename, [&](std::ostream& os) {
-    if (!octomap::AbstractOcTree::write(os) || !os) throw FileError(filename, "writing the map failed");
+    if (!write(os) || !os) throw FileError(filename, "writing the map failed");
   });
   return true;
 }
@@ -364,21 +327,31 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
 
 void ClusteredNdtOcTree::readOtStream(std::istream& in, const std::string& source) {
   try {
-    const OtHeader h = readOtHeader(in);
-    if (h.id != getTreeType())
+    const detail::OctoMapHeader h = detail::readOctoMapHeader(in);
+    if (h.binary) {
+      // A .bt, read as OcTree(filename) reads it: an occupancy map.
+      readBinaryBody(in, h);
+      mode_ = UpdateMode::OctoMap;
+    } else if (h.id == getTreeType()) {
+      this->setResolution(h.res);
+      readData(in);
+    } else if (h.id == "OcTree") {
+      readOcTreeBody(in, h);
+      mode_ = UpdateMode::OctoMap;
+    } else {
       throw MapFormatError("the map is an octomap::" + h.id +
-                           ", not a ClusteredNdtOcTree (read it with octomap::AbstractOcTree::read)");
-    this->setResolution(h.res);
-    readData(in);
+                           ", not a ClusteredNdtOcTree or an octomap::OcTree (read it with "
+                           "octomap::AbstractOcTree::read)");
+    }
   } catch (const MapFormatError& e) {
     throw MapFormatError(source + ": " + e.what());
   }
 }
 
-ClusteredNdtOcTree::ClusteredNdtOcTree(const std::string& ot_file) : ClusteredNdtOcTree(0.1) {
-  std::ifstream in(ot_file, std::ios::binary);
-  if (!in.is_open()) throw FileError(ot_file, "cannot open the map file");
-  readOtStream(in, ot_file);
+ClusteredNdtOcTree::ClusteredNdtOcTree(const std::string& filename) : ClusteredNdtOcTree(0.1) {
+  std::ifstream in(filename, std::ios::binary);
+  if (!in.is_open()) throw FileError(filename, "cannot open the map file");
+  readOtStream(in, filename);
 }
 
 std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(const std::string& ot_file) {
@@ -391,16 +364,33 @@ std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream& in, con
   return tree;
 }
 
-// ---- .bt export without touching the map ------------------------------------------
+// ---- .bt: OcTree's binary occupancy file ----------------------------------------
 
-bool ClusteredNdtOcTree::writeBinary(const std::string& filename) const {
+bool ClusteredNdtOcTree::writeBinary(const std::string& filename) {
   writeFileAtomically(filename, [&](std::ostream& os) {
-    if (!writeBinary(os) || !os) throw FileError(filename, "writing the .bt map failed");
+    if (!writePrunedBinary(os) || !os) throw FileError(filename, "writing the .bt map failed");
   });
+  thresholdAndPruneForBinary();
   return true;
 }
 
-bool ClusteredNdtOcTree::writeBinary(std::ostream& s) const {
+bool ClusteredNdtOcTree::writeBinary(std::ostream& s) {
+  const bool ok = writePrunedBinary(s);
+  thresholdAndPruneForBinary();
+  return ok;
+}
+
+void ClusteredNdtOcTree::thresholdAndPruneForBinary() {
+  // What OcTree's writeBinary does to the map it writes. Only in OctoMap
+  // mode: in the NDT modes the log-odds are evidence the next scans build
+  // on (a cell at +200 would become +3.5 and clear after a few misses), and
+  // OctoMap's clamping thresholds are not this model's clamps.
+  if (mode_ != UpdateMode::OctoMap) return;
+  this->toMaxLikelihood();
+  this->prune();  // isNodeCollapsible keeps every payload cell
+}
+
+bool ClusteredNdtOcTree::writePrunedBinary(std::ostream& s) const {
   // OcTree::writeBinary runs toMaxLikelihood() and prune() on the live tree,
   // then writes it. This writes the same bytes from a read-only walk:
   // prune() collapses, for depth = 15 down to 1, every node whose eight
@@ -488,7 +478,7 @@ bool ClusteredNdtOcTree::writeBinary(std::ostream& s) const {
           if (this->nodeChildExists(node, i)) countRecurs(this->getNodeChild(node, i), depth + 1);
       };
   if (this->root) countRecurs(this->root, 0);
-  writeBinaryHeader(s, pruned_size, this->getResolution());
+  detail::writeOctoMapHeader(s, true, "OcTree", pruned_size, this->getResolution());
   if (this->root) writeRecurs(this->root, 0);
   return s.good();
 }
@@ -501,7 +491,7 @@ bool ClusteredNdtOcTree::writeBinaryConst(const std::string& filename) const {
 }
 
 bool ClusteredNdtOcTree::writeBinaryConst(std::ostream& s) const {
-  writeBinaryHeader(s, this->size(), this->getResolution());
+  detail::writeOctoMapHeader(s, true, "OcTree", this->size(), this->getResolution());
   this->writeBinaryData(s);
   return s.good();
 }

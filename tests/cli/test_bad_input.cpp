@@ -206,8 +206,18 @@ TEST_F(CliBadMap, AnotherTreeType) {
   expectRefusedEverywhere(color, "ColorOcTree");
 }
 
-TEST_F(CliBadMap, BinaryTreeIsNotAnOtMap) {
-  expectRefusedEverywhere(dataPath("octomap/geb079.bt"), "not an OctoMap .ot file");
+// A .bt is a map (test_info.cpp); a cut one is refused.
+TEST_F(CliBadMap, TruncatedBinaryTree) {
+  const std::string cut = dir_.file("cut.bt");
+  const std::string bytes = readFile(dataPath("octomap/geb079.bt"));
+  writeFile(cut, bytes.substr(0, bytes.size() / 2));
+  expectRefusedEverywhere(cut, "truncated .bt data");
+}
+
+TEST_F(CliBadMap, NotAMapAtAll) {
+  const std::string text = dir_.file("notes.ot");
+  writeFile(text, "a shopping list\n");
+  expectRefusedEverywhere(text, "not an OctoMap .ot or .bt file");
 }
 
 TEST_F(CliBadMap, Truncated) {

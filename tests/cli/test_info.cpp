@@ -11,6 +11,18 @@
 namespace cndt::test {
 namespace {
 
+// OctoMap's own maps open too: occupancy only, in octomap mode.
+TEST(CliInfo, DescribesAnOctoMapBinaryTree) {
+  const std::string bt = dataPath("octomap/geb079.bt");
+  const RunResult r = runCndt({"info", bt});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(fieldOf(r.out, "mode"), "octomap");
+  EXPECT_EQ(fieldOf(r.out, "resolution"), "0.08 m");
+  EXPECT_EQ(fieldOf(r.out, "scans inserted"), "0");
+  EXPECT_EQ(fieldOf(r.out, "nodes"), std::to_string(ClusteredNdtOcTree(bt).size()));
+  EXPECT_EQ(fieldOf(r.out, "cells with payload").rfind("0 ", 0), 0u) << r.out;
+}
+
 TEST(CliInfo, ReportsTheMapsNumbers) {
   TempDir dir;
   const RunResult m = runCndt({"map", kitti07(), "--pose", "identity", "--eta", "0.25", "--clamp-min", "-30",

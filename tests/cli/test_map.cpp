@@ -241,8 +241,14 @@ TEST(CliMap, OctoMapModeEqualsOctoMapsOwnGraph2tree) {
   ASSERT_EQ(g.exit_code, 0) << describe(g);
   const RunResult e = runCndt({"export", dir.file("map.ot"), "-o", dir.file("map.bt")});
   ASSERT_EQ(e.exit_code, 0) << describe(e);
-  // OcTree::writeBinary (graph2tree) prunes after thresholding; the
-  // exported .bt is the tree as it is. Read as OcTrees they must agree.
+  // graph2tree writes with OcTree::writeBinary: the map's own writeBinary
+  // writes the same bytes.
+  ClusteredNdtOcTree map(dir.file("map.ot"));
+  std::ostringstream ours;
+  ASSERT_TRUE(map.writeBinary(ours));
+  EXPECT_EQ(ours.str(), readFile(dir.file("reference.bt")));
+  // The exported .bt is the tree as it is (writeBinaryConst), unpruned.
+  // Read as OcTrees they must agree.
   octomap::OcTree reference(dir.file("reference.bt"));
   octomap::OcTree exported(dir.file("map.bt"));
   reference.expand();

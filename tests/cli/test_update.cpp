@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <octomap/OcTree.h>
+
 #include "CliTestSupport.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 
@@ -49,6 +51,35 @@ TEST(CliUpdate, SavedSettingsAreKeptUnlessGiven) {
   const RunResult m = mapFrames("2:2", dir.file("c.ot"), {"--update", dir.file("next.ot"), "--mode", "c-ndt-om"});
   ASSERT_EQ(m.exit_code, 0) << describe(m);
   EXPECT_EQ(readClusteredNdtOcTree(dir.file("c.ot"))->getUpdateMode(), UpdateMode::ClusteredNdtOm);
+}
+
+// An OctoMap map (.bt, or octomap::OcTree's .ot) holds occupancy only: it
+// continues in octomap mode, or the mode given, with the command's defaults.
+TEST(CliUpdate, AnOctoMapMapContinuesWithTheCommandsDefaults) {
+  TempDir dir;
+  const std::string bt = dataPath("octomap/geb079.bt");
+  auto update = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"map", kittiTiny(), "--pose", "identity", "--update", bt, "-o", out, "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runCndt(args);
+  };
+  const RunResult r = update(dir.file("octomap.ot"), {});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const auto octo = readClusteredNdtOcTree(dir.file("octomap.ot"));
+  EXPECT_EQ(octo->getUpdateMode(), UpdateMode::OctoMap);
+  EXPECT_EQ(octo->scanCount(), 1u);
+  EXPECT_DOUBLE_EQ(octo->getSensorModel().min_range_m, NdtSensorModel::kitti().min_range_m);
+  EXPECT_DOUBLE_EQ(octo->getSensorModel().max_range_m, NdtSensorModel::kitti().max_range_m);
+  const octomap::OcTree stock(bt);
+  EXPECT_GT(octo->size(), stock.size());
+  const RunResult n = update(dir.file("ndt.ot"), {"--mode", "c-ndt-om", "--eta", "0.3"});
+  ASSERT_EQ(n.exit_code, 0) << describe(n);
+  const auto ndt = readClusteredNdtOcTree(dir.file("ndt.ot"));
+  EXPECT_EQ(ndt->getUpdateMode(), UpdateMode::ClusteredNdtOm);
+  EXPECT_DOUBLE_EQ(ndt->getSensorModel().eta, 0.3);
+  EXPECT_DOUBLE_EQ(ndt->getSensorModel().min_range_m, 2.5);
+  EXPECT_GT(ndt->payloadCellCount(), 0u);
+  EXPECT_GT(ndt->size(), stock.size());
 }
 
 TEST(CliUpdate, ResolutionCannotChange) {

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -67,6 +68,20 @@ struct Totals {
 
 // ---- step 1: the tree ---------------------------------------------------------
 
+// A map saved by ClusteredNdtOcTree carries its settings; one of OctoMap's
+// own files (.bt, an octomap::OcTree .ot) holds occupancy only, and is
+// continued with this command's defaults.
+bool carriesSettings(const std::string& map_path) {
+  std::ifstream in(map_path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < 100 && std::getline(in, line); ++i) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind("id ", 0) == 0) return line.substr(3) == "ClusteredNdtOcTree";
+    if (line == "data") break;
+  }
+  return false;
+}
+
 std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
   std::unique_ptr<ClusteredNdtOcTree> tree;
   if (!a.update.empty()) {
@@ -79,7 +94,7 @@ std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
     tree = std::make_unique<ClusteredNdtOcTree>(a.resolution_m);
     tree->setUpdateMode(updateModeFromString(a.mode));
   }
-  const bool keep = !a.update.empty();
+  const bool keep = !a.update.empty() && carriesSettings(a.update);
   tree->setSensorModel(a.sensor.apply(keep ? tree->getSensorModel() : NdtSensorModel::kitti()));
   tree->setClusteringSettings(a.clustering.apply(keep ? tree->getClusteringSettings() : ClusteringSettings{}));
   tree->setThreadCount(a.threads.threads());
@@ -255,7 +270,8 @@ CommandRunner setupMap(CLI::App& app) {
                "Ignore label files and label fields: every scan is inserted unlabelled (no clusters form)");
   app.add_option("--update", a->update,
                  "Continue this saved map (lifelong mapping): its mode and settings are kept unless given on "
-                 "the command line. The file is not modified unless -o names it")
+                 "the command line. An OctoMap .bt or octomap::OcTree .ot continues in octomap mode (unless "
+                 "--mode is given) with this command's defaults. The file is not modified unless -o names it")
       ->type_name("EXISTING.ot");
   a->threads.addTo(app);
   app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
