@@ -4,7 +4,8 @@
 //
 // Code written against OcTree keeps working: iterators, search, castRay,
 // updateNode, insertPointCloud, isNodeOccupied, write/read, readBinary,
-// writeBinary, and every call that passes an octomap::OcTreeNode* back.
+// writeBinary, and every call that passes an octomap::OcTreeNode* back
+// (docs/octomap-compatibility.md).
 // Labels, Gaussians and clusters are an addition. The OcTree-style calls
 // that update single cells (updateNode, insertRay, setNodeValue) keep
 // OctoMap's own model and parameters in every mode.
