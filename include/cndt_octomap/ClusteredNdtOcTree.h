@@ -3,7 +3,9 @@
 // OctoMap's own update, NDT-OM, or C-NDT-OM (DESIGN.md s.3-5).
 //
 // Code written against OcTree keeps working: iterators, search, castRay,
-// updateNode, insertPointCloud, isNodeOccupied, write/read, writeBinary.
+// updateNode, insertPointCloud, isNodeOccupied, write/read, readBinary,
+// writeBinary, and every call that passes an octomap::OcTreeNode* back
+// (docs/octomap-compatibility.md).
 // Labels, Gaussians and clusters are an addition. The OcTree-style calls
 // that update single cells (updateNode, insertRay, setNodeValue) keep
 // OctoMap's own model and parameters in every mode.
@@ -30,6 +32,10 @@
 
 namespace cndt {
 
+namespace detail {
+struct OctoMapHeader;
+}
+
 /// What the last insertPointCloud did (for progress output and benchmarks).
 struct ScanUpdateStats {
   size_t points_in = 0;          ///< points given
@@ -55,10 +61,14 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
   /// An empty map; update mode ClusteredNdtOm, default settings.
   explicit ClusteredNdtOcTree(double resolution);
-  /// Loads a native .ot file written by write(). Throws cndt::FileError if it
-  /// cannot be opened and cndt::MapFormatError if it is not a
-  /// ClusteredNdtOcTree map or is truncated or corrupt.
-  explicit ClusteredNdtOcTree(const std::string& ot_file);
+  /// Loads a map file: a native .ot written by write() (mode, settings,
+  /// payloads and clusters as saved), or one of OctoMap's own: a .bt (as
+  /// OcTree(filename) reads it) or an octomap::OcTree .ot. Those hold
+  /// occupancy only; they load in OctoMap mode, without payloads, and can be
+  /// continued in any mode. Throws cndt::FileError if the file cannot be
+  /// opened and cndt::MapFormatError if it is none of these, or truncated or
+  /// corrupt (where OcTree(filename) prints and leaves the tree empty).
+  explicit ClusteredNdtOcTree(const std::string& filename);
   ClusteredNdtOcTree(const ClusteredNdtOcTree& rhs);
   ClusteredNdtOcTree& operator=(const ClusteredNdtOcTree& rhs);
   ~ClusteredNdtOcTree() override;
@@ -82,18 +92,21 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
   // ---- updates --------------------------------------------------------------
   using octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud;
-  /// OcTree's signature and meaning. In OctoMap mode this is OcTree's own
-  /// update (node for node the same map). In the NDT modes the scan is one
-  /// unlabelled NDT-OM update: points closer than min_range_m or farther
-  /// than max_range_m (or a positive maxrange) are dropped; lazy_eval and
-  /// discretize do not change the result there.
+  /// OcTree's signature and meaning. The sensor model's range limits apply
+  /// in every mode (the defaults drop nothing): points closer than
+  /// min_range_m are dropped, and max_range_m, or a positive maxrange, is
+  /// the maximum range. In OctoMap mode this is then OcTree's own update
+  /// with that maxrange (node for node the same map: with the default
+  /// limits, OcTree's map of the same call). In the NDT modes the scan is one
+  /// unlabelled NDT-OM update, points beyond the maximum range dropped;
+  /// lazy_eval and discretize do not change the result there.
   void insertPointCloud(const octomap::Pointcloud& scan, const octomap::point3d& sensor_origin,
                         double maxrange = -1., bool lazy_eval = false,
                         bool discretize = false) override;
   /// A labelled scan (SemanticKITTI encoding: class | instance << 16), points
   /// and origin in the world frame. Throws std::invalid_argument if the sizes
-  /// differ. In OctoMap mode occupancy is exactly OcTree's; the endpoint
-  /// cells additionally collect labels and moments.
+  /// differ. Range limits as above. In OctoMap mode occupancy is exactly
+  /// OcTree's; the endpoint cells additionally collect labels and moments.
   void insertPointCloud(const octomap::Pointcloud& points, const std::vector<uint32_t>& labels,
                         const octomap::point3d& origin, double maxrange = -1.);
 
@@ -109,20 +122,39 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   size_t payloadCellCount() const;
 
   // ---- files ------------------------------------------------------------------
-  using octomap::AbstractOcTree::write;
-  /// Writes the native .ot crash-safely (temporary file + rename); throws
-  /// cndt::FileError on failure. Returns true (OcTree's signature).
+  // Errors are typed exceptions where OcTree prints and returns false: the
+  // bool results are OcTree's signatures and are always true.
+
+  /// Writes the native .ot (AbstractOcTree::write's header, then writeData).
+  /// An empty map's header says size 1, so that AbstractOcTree::read, which
+  /// reads the data of a non-empty tree only, restores its mode and settings.
+  bool write(std::ostream& s) const;
+  /// The same, crash-safely (temporary file + rename); throws cndt::FileError.
   bool write(const std::string& filename) const;
-  /// The .bt OcTree::writeBinary would write (maximum-likelihood, pruned),
-  /// without modifying this map (OcTree's own writeBinary prunes and
-  /// thresholds the live tree). Crash-safe for files.
-  bool writeBinary(const std::string& filename) const;
-  bool writeBinary(std::ostream& s) const;
+  /// The .bt OcTree::writeBinary writes (maximum likelihood, pruned, tree id
+  /// "OcTree"), byte for byte. In OctoMap mode it then thresholds and prunes
+  /// this map as OcTree's does (toMaxLikelihood, prune; cells with a payload
+  /// are never collapsed), so the live tree is OcTree's too. In the NDT modes
+  /// the map is left as it is: its log-odds are the evidence later scans
+  /// build on. Crash-safe for files; throws cndt::FileError.
+  bool writeBinary(const std::string& filename);
+  bool writeBinary(std::ostream& s);
   /// The .bt of the tree as it is (OcTree::writeBinaryConst), with the tree
   /// id "OcTree" so that every OctoMap tool reads it as the occupancy map it
-  /// is. Crash-safe for files.
+  /// is. Never modifies the map. Crash-safe for files.
   bool writeBinaryConst(const std::string& filename) const;
   bool writeBinaryConst(std::ostream& s) const;
+  /// Reads a .bt as OcTree::readBinary does (tree id "OcTree", or this
+  /// tree's): occupied and free cells at OctoMap's clamping thresholds, no
+  /// payloads, no clusters, scan count 0; the update mode and settings stay
+  /// as they are. Throws cndt::FileError (cannot open) or
+  /// cndt::MapFormatError (not a .bt, another tree's, truncated, corrupt),
+  /// and then leaves the map as it was.
+  bool readBinary(const std::string& filename);
+  bool readBinary(std::istream& s);
+  /// OccupancyOcTreeBase's .bt node reader, with checks (depth, truncation:
+  /// cndt::MapFormatError, the tree left empty).
+  std::istream& readBinaryData(std::istream& s) override;
   /// Native .ot payload stream: a header block (format version, mode, all
   /// settings, cluster ids) then the nodes. readData throws
   /// cndt::MapFormatError on truncated or corrupt data and leaves the tree
@@ -131,6 +163,70 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   /// constructor or cndt::readClusteredNdtOcTree.)
   std::istream& readData(std::istream& s) override;
   std::ostream& writeData(std::ostream& s) const override;
+
+  // ---- OcTree's node API, with octomap::OcTreeNode* --------------------------------
+  // Code written for OcTree holds nodes as octomap::OcTreeNode* (what
+  // search() and the iterators give an OcTree user) and passes them back.
+  // Every node of this tree is a ClusteredNdtOcTreeNode, so these overloads
+  // take the base pointer; it must be a node of this tree, as in OcTree.
+  using Base = octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>;
+  using Base::createNodeChild;
+  using Base::getNodeChild;
+  using Base::integrateHit;
+  using Base::integrateMiss;
+  using Base::nodeChildExists;
+  using Base::nodeHasChildren;
+  using Base::nodeToMaxLikelihood;
+  using Base::pruneNode;
+  using Base::readBinaryNode;
+  using Base::updateNodeLogOdds;
+  using Base::writeBinaryNode;
+  ClusteredNdtOcTreeNode* createNodeChild(octomap::OcTreeNode* node, unsigned int child_idx) {
+    return createNodeChild(own(node), child_idx);
+  }
+  ClusteredNdtOcTreeNode* getNodeChild(octomap::OcTreeNode* node, unsigned int child_idx) const {
+    return getNodeChild(own(node), child_idx);
+  }
+  const ClusteredNdtOcTreeNode* getNodeChild(const octomap::OcTreeNode* node,
+                                             unsigned int child_idx) const {
+    return getNodeChild(own(node), child_idx);
+  }
+  bool nodeChildExists(const octomap::OcTreeNode* node, unsigned int child_idx) const {
+    return nodeChildExists(own(node), child_idx);
+  }
+  bool nodeHasChildren(const octomap::OcTreeNode* node) const { return nodeHasChildren(own(node)); }
+  bool isNodeCollapsible(const octomap::OcTreeNode* node) const { return isNodeCollapsible(own(node)); }
+  void expandNode(octomap::OcTreeNode* node) { expandNode(own(node)); }
+  bool pruneNode(octomap::OcTreeNode* node) { return pruneNode(own(node)); }
+  void integrateHit(octomap::OcTreeNode* node) const { integrateHit(own(node)); }
+  void integrateMiss(octomap::OcTreeNode* node) const { integrateMiss(own(node)); }
+  void updateNodeLogOdds(octomap::OcTreeNode* node, const float& update) const {
+    updateNodeLogOdds(own(node), update);
+  }
+  void nodeToMaxLikelihood(octomap::OcTreeNode* node) const { nodeToMaxLikelihood(own(node)); }
+  void nodeToMaxLikelihood(octomap::OcTreeNode& node) const { nodeToMaxLikelihood(own(&node)); }
+  std::istream& readBinaryNode(std::istream& s, octomap::OcTreeNode* node) {
+    return readBinaryNode(s, own(node));
+  }
+  std::ostream& writeBinaryNode(std::ostream& s, const octomap::OcTreeNode* node) const {
+    return writeBinaryNode(s, own(node));
+  }
+  /// Deletes a child and everything below it. Unlike OcTreeBaseImpl's own,
+  /// which leaves the cell and cluster indices naming freed nodes, cells with
+  /// a payload below it leave the indices and their clusters first.
+  void deleteNodeChild(ClusteredNdtOcTreeNode* node, unsigned int child_idx);
+  void deleteNodeChild(octomap::OcTreeNode* node, unsigned int child_idx) {
+    deleteNodeChild(own(node), child_idx);
+  }
+  /// OcTree's: expands a pruned inner node into eight children of its value.
+  /// Throws std::invalid_argument for a cell with a payload: such a cell is a
+  /// leaf at the finest level, which OcTree's documentation says not to
+  /// expand (its children would lie below the key resolution), and copying
+  /// the payload eightfold would multiply its point counts.
+  void expandNode(ClusteredNdtOcTreeNode* node) override;
+  /// Pruning collapses only payload-free leaves: a Gaussian, labels or a
+  /// cluster membership must never be merged away or copied eightfold.
+  bool isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const override;
 
   // ---- OcTree overrides ---------------------------------------------------------
   /// Nodes and payloads, plus the cluster and cell indices.
@@ -157,16 +253,26 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
 
   struct Internals;  // cell index and scan scratch space (src/core)
 
- protected:
-  /// Pruning collapses only payload-free leaves: a Gaussian, labels or a
-  /// cluster membership must never be merged away or copied eightfold.
-  bool isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const override;
-
  private:
+  static ClusteredNdtOcTreeNode* own(octomap::OcTreeNode* node) {
+    return static_cast<ClusteredNdtOcTreeNode*>(node);
+  }
+  static const ClusteredNdtOcTreeNode* own(const octomap::OcTreeNode* node) {
+    return static_cast<const ClusteredNdtOcTreeNode*>(node);
+  }
+
   friend class NdtUpdate;
   friend class ClusterUpdate;
   friend std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream&, const std::string&);
   void readOtStream(std::istream& in, const std::string& source);
+  // OctoMap's formats (OctoMapFormats.cpp).
+  void readBinaryBody(std::istream& s, const detail::OctoMapHeader& h);
+  void readBinaryNodeChecked(std::istream& s, ClusteredNdtOcTreeNode* node, unsigned depth, size_t& nodes);
+  void readOcTreeBody(std::istream& s, const detail::OctoMapHeader& h);
+  void readOcTreeNode(std::istream& s, ClusteredNdtOcTreeNode* node, unsigned depth, size_t& nodes);
+  void adoptNodes(ClusteredNdtOcTree& fresh, double resolution);
+  bool writePrunedBinary(std::ostream& s) const;
+  void thresholdAndPruneForBinary();
   void rebuildIndices();
   bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
                            const octomap::OcTreeKey& key);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "NdtUpdate.h"
+#include "RangeLimits.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/RegisterTreeTypes.h"
 
@@ -83,18 +84,29 @@ void ClusteredNdtOcTree::setThreadCount(unsigned threads) {
 void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& scan,
                                           const octomap::point3d& sensor_origin, double maxrange,
                                           bool lazy_eval, bool discretize) {
-  if (mode_ == UpdateMode::OctoMap) {
-    // OctoMap's own update, unchanged: node for node the OcTree map. (Its
-    // ray buffer is gone only from a factory shell whose read failed.)
-    if (this->keyrays.empty()) this->keyrays.resize(1);
-    octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::insertPointCloud(
-        scan, sensor_origin, maxrange, lazy_eval, discretize);
-    last_stats_ = ScanUpdateStats{};
-    last_stats_.points_in = last_stats_.points_used = scan.size();
-    ++scan_count_;
+  if (mode_ != UpdateMode::OctoMap) {
+    NdtUpdate(*this).run(scan, nullptr, sensor_origin, maxrange);
     return;
   }
-  NdtUpdate(*this).run(scan, nullptr, sensor_origin, maxrange);
+  // OctoMap's own update, unchanged (node for node the OcTree map), on the
+  // points the range limits keep. (Its ray buffer is gone only from a
+  // factory shell whose read failed.)
+  const double max_range = detail::octoMapMaxRange(maxrange, sensor_model_);
+  ScanUpdateStats stats;
+  stats.points_in = scan.size();
+  const octomap::Pointcloud* points = &scan;
+  octomap::Pointcloud kept;
+  if (sensor_model_.min_range_m > 0.0) {
+    stats.points_skipped =
+        detail::keepPointsFromRange(scan, nullptr, sensor_origin, sensor_model_.min_range_m, kept, nullptr);
+    points = &kept;
+  }
+  stats.points_skipped += detail::countPointsBeyond(*points, sensor_origin, max_range);
+  stats.points_used = stats.points_in - stats.points_skipped;
+  if (this->keyrays.empty()) this->keyrays.resize(1);
+  Base::insertPointCloud(*points, sensor_origin, max_range, lazy_eval, discretize);
+  last_stats_ = stats;
+  ++scan_count_;
 }
 
 void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& points,
@@ -103,10 +115,22 @@ void ClusteredNdtOcTree::insertPointCloud(const octomap::Pointcloud& points,
   if (labels.size() != points.size())
     throw std::invalid_argument("insertPointCloud: " + std::to_string(points.size()) +
                                 " points but " + std::to_string(labels.size()) + " labels");
-  if (mode_ == UpdateMode::OctoMap)
-    NdtUpdate(*this).runOctoMapLabelled(points, labels.data(), origin, maxrange);
-  else
+  if (mode_ != UpdateMode::OctoMap) {
     NdtUpdate(*this).run(points, labels.data(), origin, maxrange);
+    return;
+  }
+  const double max_range = detail::octoMapMaxRange(maxrange, sensor_model_);
+  if (sensor_model_.min_range_m <= 0.0) {
+    NdtUpdate(*this).runOctoMapLabelled(points, labels.data(), origin, max_range);
+    return;
+  }
+  octomap::Pointcloud kept;
+  std::vector<uint32_t> kept_labels;
+  const size_t closer =
+      detail::keepPointsFromRange(points, labels.data(), origin, sensor_model_.min_range_m, kept, &kept_labels);
+  NdtUpdate(*this).runOctoMapLabelled(kept, kept_labels.data(), origin, max_range);
+  last_stats_.points_in = points.size();
+  last_stats_.points_skipped += closer;
 }
 
 // ---- indices -------------------------------------------------------------------
@@ -168,7 +192,7 @@ void ClusteredNdtOcTree::deleteChildren(ClusteredNdtOcTreeNode* node) {
   for (unsigned i = 0; i < 8; ++i) {
     if (!this->nodeChildExists(node, i)) continue;
     deleteChildren(this->getNodeChild(node, i));
-    this->deleteNodeChild(node, i);
+    Base::deleteNodeChild(node, i);
   }
   delete[] node->children;
   node->children = nullptr;
@@ -187,7 +211,7 @@ bool ClusteredNdtOcTree::deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsig
   ClusteredNdtOcTreeNode* child = this->getNodeChild(node, pos);
   if (!deleteNodeRecursive(child, depth + 1, max_depth, key)) return false;
   deleteChildren(child);
-  this->deleteNodeChild(node, pos);
+  Base::deleteNodeChild(node, pos);
   if (!this->nodeHasChildren(node)) {
     delete[] node->children;
     node->children = nullptr;
@@ -209,8 +233,44 @@ bool ClusteredNdtOcTree::deleteNode(double x, double y, double z, unsigned int d
                     depth);
 }
 
+void ClusteredNdtOcTree::deleteNodeChild(ClusteredNdtOcTreeNode* node, unsigned int child_idx) {
+  ClusteredNdtOcTreeNode* child = this->getNodeChild(node, child_idx);
+  // The payload cells below the child leave the cell index and their
+  // clusters first. The index maps keys to nodes, so their keys are found
+  // by one pass over it, and only when the subtree holds a payload at all.
+  std::vector<const ClusteredNdtOcTreeNode*> doomed;
+  std::vector<const ClusteredNdtOcTreeNode*> stack{child};
+  while (!stack.empty()) {
+    const ClusteredNdtOcTreeNode* n = stack.back();
+    stack.pop_back();
+    if (n->hasPayload()) doomed.push_back(n);
+    for (unsigned i = 0; i < 8; ++i)
+      if (this->nodeChildExists(n, i)) stack.push_back(this->getNodeChild(n, i));
+  }
+  if (!doomed.empty()) {
+    std::sort(doomed.begin(), doomed.end());
+    std::vector<octomap::OcTreeKey> keys;
+    internals_->cells.forEach([&](uint64_t packed, ClusteredNdtOcTreeNode* n) {
+      if (std::binary_search(doomed.begin(), doomed.end(), n)) keys.push_back(detail::unpackKey(packed));
+    });
+    for (const auto& k : keys) NdtUpdate::forgetCell(*this, k);
+  }
+  // OcTreeBaseImpl's deleteNodeChild frees the child alone: its own children
+  // would be leaked (and trip ~OcTreeDataNode's assertion). Free them first.
+  deleteChildren(child);
+  Base::deleteNodeChild(node, child_idx);
+}
+
+void ClusteredNdtOcTree::expandNode(ClusteredNdtOcTreeNode* node) {
+  if (node->hasPayload())
+    throw std::invalid_argument(
+        "expandNode: the node is a map cell with a payload (a leaf at the finest level); only pruned "
+        "inner nodes can be expanded");
+  Base::expandNode(node);
+}
+
 bool ClusteredNdtOcTree::isNodeCollapsible(const ClusteredNdtOcTreeNode* node) const {
-  if (!octomap::OccupancyOcTreeBase<ClusteredNdtOcTreeNode>::isNodeCollapsible(node)) return false;
+  if (!Base::isNodeCollapsible(node)) return false;
   for (unsigned i = 0; i < 8; ++i)
     if (this->getNodeChild(node, i)->hasPayload()) return false;
   return true;
