@@ -35,7 +35,7 @@ target_include_directories(cndt PRIVATE
 target_link_libraries(cndt PRIVATE cndt_octomap cndt_octomap_io CLI11::CLI11)
 # Subcommands of the optional modules (each registers itself): built with
 # their module, so a partial build (CNDT_SKIP_MODULES) still has a cndt.
-foreach(pair sim:SimCommand eval:EvalCommand localization:LocalizeCommand)
+foreach(pair sim:SimCommand eval:EvalCommand localization:LocalizeCommand view:ViewCommand)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 module)
   list(GET pair 1 command)
