@@ -12,8 +12,12 @@ find_program(CNDT_CONVERT_OCTREE convert_octree)
 find_program(CNDT_COMPARE_OCTREES compare_octrees)
 find_program(CNDT_GRAPH2TREE graph2tree)
 
-foreach(suite basics map update export info bad_input progress crash_safety)
-  cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io)
+set(suites basics map update export info bad_input progress crash_safety)
+if(TARGET cndt_octomap_view)
+  list(APPEND suites view)
+endif()
+foreach(suite ${suites})
+  cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io $<TARGET_NAME_IF_EXISTS:cndt_octomap_view>)
   target_compile_definitions(test_cli_${suite} PRIVATE
     CNDT_EXE="$<TARGET_FILE:cndt>"
     CNDT_PROJECT_VERSION="${PROJECT_VERSION}"

@@ -177,9 +177,13 @@ class Chromium:
         for kind in ("keyDown", "keyUp"):
             self.call("Input.dispatchKeyEvent", {"type": kind, "key": key, "text": key if kind == "keyDown" else ""})
 
-    def screenshot(self):
-        """The page as a PNG (bytes)."""
-        return base64.b64decode(self.call("Page.captureScreenshot", {"format": "png"})["data"])
+    def screenshot(self, clip=None, scale=1.0):
+        """The page as a PNG (bytes); clip = (x, y, width, height) in CSS pixels."""
+        params = {"format": "png"}
+        if clip or scale != 1.0:
+            x, y, w, h = clip or (0, 0, *self.evaluate("[innerWidth, innerHeight]"))
+            params["clip"] = {"x": x, "y": y, "width": w, "height": h, "scale": scale}
+        return base64.b64decode(self.call("Page.captureScreenshot", params)["data"])
 
 
 def decode_png(data):
