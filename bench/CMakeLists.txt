@@ -24,3 +24,11 @@ if(TARGET cndt_octomap_sim)
   target_link_libraries(bench_free_clamp PRIVATE cndt_octomap cndt_octomap_sim)
   cndt_set_warnings(bench_free_clamp)
 endif()
+
+# Size and write time of `cndt view`'s page for millions of cells (a
+# synthetic street); bench/viewer_frames.py measures it in a browser.
+if(TARGET cndt_octomap_view)
+  add_executable(bench_view_page bench_view_page.cpp)
+  target_link_libraries(bench_view_page PRIVATE cndt_octomap cndt_octomap_view)
+  cndt_set_warnings(bench_view_page)
+endif()

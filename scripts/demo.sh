@@ -13,6 +13,8 @@
 #   --seed N    simulator seed (default 1)
 #   --scans N   scans per traversal (default 0: the preset's 120)
 #
+# It also writes, per mode, a page for the browser that shows the map of 00
+# and what the update with 01 removed and added (`cndt view`).
 # About 1-2 minutes on 2 cores after the build; the scene takes 0.6 GB.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +22,7 @@ cd "$(dirname "$0")/.."
 out=build/demo
 seed=1
 scans=0
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="${2:?--out needs a folder}"; shift 2 ;;
@@ -55,6 +57,7 @@ for mode in "${modes[@]}"; do
   n=$(ls "$scene/sequences/01/velodyne" | wc -l)
   ms_per_scan[$mode]=$(awk -v s="$(seconds_of "$out/$mode-01.log")" -v n="$n" 'BEGIN { printf "%.0f", 1000 * s / n }')
   "$cndt" export "$out/$mode-01.ot" -o "$out/$mode-01-labels.ot" --color label -q
+  "$cndt" view "$out/$mode-00.ot" "$out/$mode-01.ot" -o "$out/$mode-changes.html" -q
 done
 
 echo "== measuring against the ground truth (cndt eval lifelong)"
@@ -90,6 +93,9 @@ echo "Scans to remove count from the first scan of 01 that sees the car's former
 echo "its cells); -1: not removed by the end. ms per scan: map update of traversal 01 (cndt map)."
 echo
 echo "Maps: $out/MODE-00.ot (traversal 00), $out/MODE-01.ot (updated with 01); cndt info MAP.ot describes one."
+echo "In a browser (one self-contained page per mode, no server; removed cells red, added green; docs/viewer.md):"
+echo "  $cndt view $out/c-ndt-om-00.ot $out/c-ndt-om-01.ot -o $out/c-ndt-om-changes.html"
+echo "  written for every mode: open $out/octomap-changes.html, $out/ndt-om-changes.html, $out/c-ndt-om-changes.html"
 echo "Exports for octovis (ColorOcTree, SemanticKITTI label colours; legend: octovis-config/legend.png):"
 for mode in "${modes[@]}"; do echo "  octovis $out/$mode-01-labels.ot 16      # 16: the tree depth to draw"; done
 echo "or, with any colouring:  octovis-config/view.sh $out/c-ndt-om-01.ot --color cluster"

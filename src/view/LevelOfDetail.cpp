@@ -44,7 +44,7 @@ struct Summary {
   Tally<uint32_t> clusters;  // id 0 counts the unclustered cells
   double membership_sum = 0.0;
   uint64_t clustered = 0;
-  uint8_t change = 0;
+  uint64_t changed = 0;
 
   void merge(const Summary& o) {
     cells += o.cells;
@@ -52,13 +52,9 @@ struct Summary {
     for (const auto& [id, n] : o.clusters) addTo(clusters, id, n);
     membership_sum += o.membership_sum;
     clustered += o.clustered;
-    change |= o.change;
+    changed += o.changed;
   }
 };
-
-uint8_t changeBit(CellChange c) {
-  return c == CellChange::Removed ? 1 : c == CellChange::Added ? 2 : 0;
-}
 
 class LodBuilder {
  public:
@@ -81,7 +77,7 @@ class LodBuilder {
       if (changes_) {
         if (next_leaf_ >= changes_->size())
           throw std::invalid_argument("levelsOfDetail: fewer changes than occupied leaves");
-        s.change = changeBit((*changes_)[next_leaf_]);
+        if ((*changes_)[next_leaf_] != CellChange::Kept) s.changed = s.cells;
       }
       ++next_leaf_;
       // A leaf coarser than a level stands for itself there.
@@ -109,7 +105,7 @@ class LodBuilder {
     level.cluster.push_back(mostCommon(s.clusters));
     level.membership.push_back(s.clustered ? static_cast<float>(s.membership_sum / static_cast<double>(s.clustered))
                                            : 0.0f);
-    level.change.push_back(s.change);
+    level.changed.push_back(static_cast<uint32_t>(std::min<uint64_t>(s.changed, std::numeric_limits<uint32_t>::max())));
   }
 
   const ClusteredNdtOcTree& tree_;
@@ -155,7 +151,7 @@ std::vector<LodLevel> levelsOfDetail(const ClusteredNdtOcTree& tree, const LodOp
   if (changes && builder.leavesSeen() != changes->size())
     throw std::invalid_argument("levelsOfDetail: the changes do not match the occupied leaves of the map");
   if (!changes)
-    for (LodLevel& level : levels) level.change.clear();
+    for (LodLevel& level : levels) level.changed.clear();
   return levels;
 }
 

@@ -128,7 +128,7 @@ void packColumns(MapData& m, double resolution, bool with_diff) {
     p.add(prefix + "label", l.label);
     p.add(prefix + "cluster", l.cluster);
     p.add(prefix + "membership", l.membership);
-    if (with_diff) p.add(prefix + "change", l.change);
+    if (with_diff) p.add(prefix + "changed", l.changed);
   }
 }
 

@@ -125,7 +125,7 @@ TEST(ViewLevelOfDetail, EachLevelCoversEveryOccupiedCellOnceWithItsMajority) {
       }
     }
     EXPECT_EQ(cells, t.size());
-    EXPECT_TRUE(level.change.empty());
+    EXPECT_TRUE(level.changed.empty());
   }
   EXPECT_LE(levels.back().size(), options.max_boxes);
   EXPECT_GT(levels[levels.size() - 2].size(), options.max_boxes) << "one level more than needed";
@@ -175,10 +175,14 @@ TEST(ViewMapDiff, RemovedCellsAreTheOccupiedOnesTheUpdateCleared) {
   options.max_boxes = 64;
   const auto levels = levelsOfDetail(m.before, options, &d.first);
   ASSERT_FALSE(levels.empty());
-  size_t flagged = 0;
-  for (uint8_t c : levels[0].change) flagged += (c & 1) != 0;
-  EXPECT_GT(flagged, 0u);
-  EXPECT_LE(flagged, removed);
+  for (const LodLevel& level : levels) {
+    size_t changed = 0;
+    for (size_t b = 0; b < level.size(); ++b) {
+      EXPECT_LE(level.changed[b], level.cells[b]);
+      changed += level.changed[b];
+    }
+    EXPECT_EQ(changed, removed) << "every removed cell counts once per level, depth " << level.depth;
+  }
 }
 
 TEST(ViewMapDiff, MapsOfDifferentResolutionsAreRefused) {

@@ -381,8 +381,9 @@ def check_diff(work, screenshot):
                 page.js("window.cndtViewer.setDiffView('changes')")
                 page.js("window.cndtViewer.setHeightClip(-1000, 1000)")
                 if centre:
-                    page.js(f"window.cndtViewer.setView({{target: [{centre[0]}, {centre[1]}, {centre[2]}], distance: 45, "
-                            f"azimuth: -120, elevation: 40}})")
+                    page.js(f"window.cndtViewer.setView({{target: [{centre[0]}, {centre[1]}, {centre[2]}], distance: 55, "
+                            f"azimuth: -115, elevation: 42}})")
+                    page.js("window.cndtViewer.pan(-150, 110)")  # the object below left of the inspector
                 page.render()
                 with open(screenshot, "wb") as f:
                     f.write(browser.screenshot())

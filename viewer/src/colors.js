@@ -57,9 +57,12 @@ function colorLevel(level, layer, palette, options) {
       continue;
     }
     if (diffRole) {
+      // Leaves hold a CellChange, coarser boxes how many cells below changed:
+      // a box is red when any cell below it was removed (what an update
+      // removed must show from afar), green when most of its cells are new.
       const c = change[i];
-      // Leaves hold a CellChange; inner boxes bit 0 (removed below) and bit 1 (added below).
-      const changed = level.isLeaves ? c === (diffRole === 'removed' ? 1 : 2) : (c & (diffRole === 'removed' ? 1 : 2)) !== 0;
+      const changed = level.isLeaves ? c === (diffRole === 'removed' ? 1 : 2)
+        : diffRole === 'removed' ? c > 0 : 2 * c >= level.attributes.cells[i];
       if (changed) {
         out.set(diffRole === 'removed' ? CHANGE_REMOVED : CHANGE_ADDED, o);
         continue;

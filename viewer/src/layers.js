@@ -78,9 +78,10 @@ class Level {
       for (let a = 0; a < 3; ++a) this.centre[3 * i + a] = (keys[3 * i + a] - 32768 + 0.5 * cells) * resolution;
     }
     this.meshes = [];  // made lazily per chunk
+    this.nodeSize = 2 ** (16 - depth) * resolution;  // edge of the level's boxes (pruned leaves aside)
   }
   boxSize() {
-    return this.size.length ? this.size[0] : 0;
+    return this.nodeSize;
   }
 }
 
@@ -132,7 +133,7 @@ class MapLayer {
       const p = `lod${d}.`;
       this.levels.push(new Level(d, c[p + 'key'], c[p + 'depth'],
         { label: c[p + 'label'], cluster: c[p + 'cluster'], logOdds: c[p + 'logOdds'], membership: c[p + 'membership'],
-          change: c[p + 'change'] ?? null, cells: c[p + 'cells'] }, this.resolution, false));
+          change: c[p + 'changed'] ?? null, cells: c[p + 'cells'] }, this.resolution, false));
     }
     this.free = c.freeDepth.length
       ? new Level(16, c.freeKey, c.freeDepth, { logOdds: c.freeLogOdds }, this.resolution, true) : null;

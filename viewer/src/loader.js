@@ -69,16 +69,26 @@ function decodeColumn(raw, column) {
   return out;
 }
 
-// The columns of one map, by name.
-async function decodeMap(map) {
+// The columns of one map, by name; `times` collects the milliseconds of
+// each step.
+async function decodeMap(map, times) {
   const element = document.getElementById(map.element);
   if (!element) throw new Error(`the page has no data for ${map.name}`);
+  let t = performance.now();
+  const lap = (step) => {
+    const now = performance.now();
+    times[step] = (times[step] ?? 0) + now - t;
+    t = now;
+  };
   const bytes = base64Bytes(element.textContent.trim());
   element.textContent = '';
+  lap('base64');
   const raw = await inflate(bytes);
+  lap('inflate');
   if (raw.length !== map.bytes)
     throw new Error(`the cell data of ${map.name} has ${raw.length} bytes, the header says ${map.bytes}`);
   const columns = {};
   for (const column of map.columns) columns[column.name] = decodeColumn(raw, column);
+  lap('columns');
   return columns;
 }

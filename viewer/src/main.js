@@ -31,7 +31,11 @@ class Viewer {
 
     const canvas = document.getElementById('view');
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    // Software WebGL (SwiftShader, llvmpipe) pays for every sample: no
+    // multisampling there, and coarser boxes by default.
+    this.software = softwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software });
+    if (this.software) this.detail = 3;
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     this.renderer.setClearColor(0x15171c, 1);
     this.world = new THREE.Scene();
@@ -166,8 +170,11 @@ class Viewer {
   }
 
   setHeightClip(low, high) {
-    this.heightClip.low = Math.min(low, high);
-    this.heightClip.high = Math.max(low, high);
+    // Beyond the map's extent a clip changes nothing: keep it there.
+    const lo = this.bounds.min.z - this.resolution, hi = this.bounds.max.z + this.resolution;
+    const clamp = (v) => Math.min(Math.max(v, lo), hi);
+    this.heightClip.low = clamp(Math.min(low, high));
+    this.heightClip.high = clamp(Math.max(low, high));
     this.updateClip();
   }
 
@@ -270,7 +277,7 @@ class Viewer {
       .map(([d, n]) => (Number(d) === 16 ? `${fmtInt(n)} cells` : `${fmtInt(n)} at depth ${d}`)).join(', ');
     let text = `drawn: ${levels || 'nothing'}`;
     if (this.showGaussians) text += ` · ${fmtInt(this.ellipsoids.count)} Gaussians${this.ellipsoids.capped ? ' (nearest only)' : ''}`;
-    text += ` · detail ${DETAIL_STEPS[this.detail]} px · frame ${fmt(this.frameMs, 1)} ms`;
+    text += ` · detail ${DETAIL_STEPS[this.detail]} px${this.software ? ' (software WebGL)' : ''} · frame ${fmt(this.frameMs, 1)} ms`;
     if (this.timing) text += ` · loaded in ${fmt(this.timing.ready / 1000, 2)} s`;
     text += ` · three.js ${this.header.three}`;
     document.getElementById('stats').textContent = text;
@@ -400,12 +407,15 @@ class Viewer {
       bounds: () => ({ min: v.bounds.min.toArray(), max: v.bounds.max.toArray() }),
       setView: ({ target, distance, azimuth, elevation }) =>
         v.orbit.set({ target, distance, azimuth: azimuth === undefined ? undefined : azimuth * deg, elevation: elevation === undefined ? undefined : elevation * deg }),
+      // As a drag by (dx, dy) CSS pixels with the right button.
+      pan: (dx, dy) => v.orbit.pan(dx, dy),
       view: () => ({ target: v.orbit.target.toArray(), distance: v.orbit.distance, azimuth: v.orbit.azimuth / deg, elevation: v.orbit.elevation / deg }),
       setColoring: (name) => v.setColoring(name),
       setDiffView: (name) => v.setDiffView(name),
       setHeightClip: (low, high) => v.setHeightClip(low, high),
       setBoxClip: (on, half) => v.setBoxClip(on, half),
       setGaussians: (on) => v.setGaussians(on),
+      // Boxes at least `px` pixels wide (0.5, 1, 2, 4, 8, 16); 2 by default, 4 on software WebGL.
       setDetail: (px) => { v.detail = Math.max(0, DETAIL_STEPS.indexOf(px)); v.requestRender(); },
       // CSS pixel of a world point, [x, y].
       project: (p) => {
@@ -418,39 +428,60 @@ class Viewer {
       measureFrames: (n = 60) => {
         const gl = v.renderer.getContext();
         const pixel = new Uint8Array(4);
-        const times = [];
+        const times = [], cpu = [];
         for (let i = 0; i < n; ++i) {
           v.orbit.azimuth += (2 * Math.PI) / n;
           v.orbit.update();
           const t0 = performance.now();
-          v.renderNow();
-          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+          v.renderNow();  // levels chosen, draw calls issued
+          cpu.push(performance.now() - t0);
+          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);  // waits for the frame
           times.push(performance.now() - t0);
         }
-        times.sort((a, b) => a - b);
-        return { frames: n, median: times[n >> 1], p90: times[Math.floor(n * 0.9)], mean: times.reduce((s, t) => s + t, 0) / n, drawn: v.drawn.boxes };
+        const sorted = (a) => a.slice().sort((x, y) => x - y);
+        const t = sorted(times), c = sorted(cpu);
+        return { frames: n, median: t[n >> 1], p90: t[Math.floor(n * 0.9)], cpuMedian: c[n >> 1], drawn: v.drawn.boxes,
+                 chunks: v.drawn.chunks };
       },
     };
   }
 }
 
+function softwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /SwiftShader|llvmpipe|softpipe|Software/i.test(String(name));
+}
+
 async function main() {
   const status = document.getElementById('status');
   try {
-    const t0 = performance.now();
+    const times = { start: performance.now() };
     THREE = await loadThree();
     const header = readHeader();
     const palette = new Palette(header);
+    times.three = performance.now() - times.start;
     const columns = [];
     for (const map of header.maps) {
       status.textContent = `Decoding ${map.name}…`;
-      columns.push(await decodeMap(map));
+      columns.push(await decodeMap(map, times));
     }
-    const decoded = performance.now();
+    let t = performance.now();
+    times.decode = t - times.start - times.three;
     const layers = header.maps.map((info, i) => new MapLayer(info, i, columns[i], palette));
+    times.layers = performance.now() - t;
+    t = performance.now();
     const viewer = new Viewer(header, layers, palette);
+    times.viewer = performance.now() - t;
+    t = performance.now();
     viewer.renderNow();
-    viewer.timing = { three: 0, decode: decoded - t0, build: performance.now() - decoded, ready: performance.now() };
+    times.firstFrame = performance.now() - t;
+    times.build = performance.now() - times.start - times.three - times.decode;
+    times.ready = performance.now();
+    viewer.timing = times;
     viewer.updateStats();
     status.classList.add('done');
     window.cndtViewer = viewer.api();

@@ -136,7 +136,8 @@ function buildLegend(viewer) {
     entry(CHANGE_ADDED, `added: only in ${viewer.layers[1].info.name}`, d.added, 'added');
     entry([70, 75, 90], 'kept (dimmed, coloured by ' + viewer.coloring + ')', d.kept, 'kept');
   }
-  const counted = viewer.drawnLayers();
+  // In the changes view the kept and added cells drawn are the second map's.
+  const counted = viewer.diffView === 'changes' ? [viewer.layers[1]] : viewer.drawnLayers();
   if (viewer.coloring === 'label') {
     if (viewer.diffView !== 'changes') title.textContent = 'Labels (click to hide)';
     const counts = new Map();

@@ -26,9 +26,9 @@ struct LodLevel {
   std::vector<uint16_t> label;  ///< the majority class of those cells (ties: lower id)
   std::vector<uint32_t> cluster;    ///< the cluster most of them are in (0: most are in none)
   std::vector<float> membership;    ///< mean membership of the clustered ones (0: none)
-  /// With a diff: bit 0 set when a cell below was removed, bit 1 when one was
-  /// added (empty without a diff).
-  std::vector<uint8_t> change;
+  /// With a diff: how many of those cells changed (were removed, in the
+  /// first map, or added, in the second); empty without a diff.
+  std::vector<uint32_t> changed;
 
   size_t size() const { return box_depth.size(); }
 };
