@@ -29,6 +29,7 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the page's typed array
 
 std::vector<uint8_t> filterColumn(const uint8_t* data, size_t element_size, size_t count, unsigned components,
                                   ColumnFilter filter) {
+  if (count == 0) return {};  // (an empty vector's data() may be null, which memcpy must not see)
   std::vector<uint8_t> bytes(data, data + element_size * count);
   if (filter == ColumnFilter::DeltaShuffle) {
     if (element_size != 2) throw std::logic_error("delta filter only for 16-bit columns");

@@ -80,7 +80,8 @@ void packMeans(const CellTable& c, double resolution, std::vector<int16_t>& out)
     const double edge = resolution * static_cast<double>(1u << (16u - c.depth[i]));
     for (int a = 0; a < 3; ++a) {
       const double centre = leafCentre(c.key[3 * i + a], c.depth[i], resolution);
-      const double offset = (c.flags[i] & kCellHasPayload) ? (c.mean[3 * i + a] - centre) / edge : 0.0;
+      double offset = (c.flags[i] & kCellHasPayload) ? (c.mean[3 * i + a] - centre) / edge : 0.0;
+      if (!std::isfinite(offset)) offset = 0.0;
       out[3 * i + a] = static_cast<int16_t>(std::clamp(std::lround(offset * 65534.0), -32767L, 32767L));
     }
   }

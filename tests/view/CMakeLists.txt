@@ -19,8 +19,6 @@ set(viewer_test ${CMAKE_CURRENT_SOURCE_DIR}/test_viewer.py)
 add_test(NAME Viewer.MakeMaps
   COMMAND Python3::Interpreter ${viewer_test} make-maps --cndt $<TARGET_FILE:cndt> --work ${viewer_work})
 set_tests_properties(Viewer.MakeMaps PROPERTIES FIXTURES_SETUP viewer_maps TIMEOUT 600)
-foreach(page single diff)
-  add_test(NAME Viewer.${page}PageInChromium COMMAND Python3::Interpreter ${viewer_test} ${page} --work ${viewer_work})
-  set_tests_properties(Viewer.${page}PageInChromium PROPERTIES FIXTURES_REQUIRED viewer_maps SKIP_RETURN_CODE 77
-                       TIMEOUT 600)
-endforeach()
+# Both pages in one browser: starting Chromium is most of the time.
+add_test(NAME Viewer.PagesInChromium COMMAND Python3::Interpreter ${viewer_test} pages --work ${viewer_work})
+set_tests_properties(Viewer.PagesInChromium PROPERTIES FIXTURES_REQUIRED viewer_maps SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -91,6 +91,7 @@ std::map<std::string, Column> columnsOf(const std::string& header) {
 template <typename T>
 std::vector<T> decode(const std::vector<uint8_t>& raw, const Column& c) {
   std::vector<T> out(c.count);
+  if (c.count == 0) return out;
   std::vector<uint8_t> bytes(raw.begin() + c.offset, raw.begin() + c.offset + c.count * sizeof(T));
   auto* o = reinterpret_cast<uint8_t*>(out.data());
   if (c.filter == "none" || sizeof(T) == 1)

@@ -7,6 +7,7 @@ shown.
       simulates the lifelong street, maps traversal 00 (a.ot), updates it
       with 01 (b.ot), exports both as PLY and writes the pages single.html
       (a.ot) and diff.html (a.ot -> b.ot); the CLI's output goes to *.txt
+  test_viewer.py pages --work DIR      both pages, in one browser
   test_viewer.py single --work DIR     the one-map page
   test_viewer.py diff --work DIR [--screenshot PNG]   the two-map page
 
@@ -216,189 +217,188 @@ def topmost_car_cell(work, cells, res):
     return cell, key, clip_top
 
 
-def check_single(work):
+def check_single(work, browser):
     checks = Checks()
-    with Chromium(width=WIDTH, height=HEIGHT) as browser:
-        page = Page(browser, f"{work}/single.html")
-        res = page.res
-        cells = read_ply(f"{work}/a.ply")
+    page = Page(browser, f"{work}/single.html")
+    res = page.res
+    cells = read_ply(f"{work}/a.ply")
 
-        def not_blank():
-            page.render()
-            # Right of the panel, above the key list, at a quarter of the resolution.
-            _, _, rows = page.screenshot((290, 0, WIDTH - 290, HEIGHT - 180), 0.25)
-            region = [p for row in rows for p in row]
-            drawn = [p for p in region if not close_rgb(p, BACKGROUND, 30)]
-            expect(len(drawn) > 0.01 * len(region), f"only {len(drawn)} of {len(region)} pixels differ from the background")
-            expect(len(set(drawn)) >= 10, f"only {len(set(drawn))} distinct colours drawn")
-            drawn_boxes = page.js("window.cndtViewer.counts().drawn")
-            expect(drawn_boxes > 0, "the page says it draws no boxes")
+    def not_blank():
+        page.render()
+        # Right of the panel, above the key list, at a quarter of the resolution.
+        _, _, rows = page.screenshot((290, 0, WIDTH - 290, HEIGHT - 180), 0.25)
+        region = [p for row in rows for p in row]
+        drawn = [p for p in region if not close_rgb(p, BACKGROUND, 30)]
+        expect(len(drawn) > 0.01 * len(region), f"only {len(drawn)} of {len(region)} pixels differ from the background")
+        expect(len(set(drawn)) >= 10, f"only {len(set(drawn))} distinct colours drawn")
+        drawn_boxes = page.js("window.cndtViewer.counts().drawn")
+        expect(drawn_boxes > 0, "the page says it draws no boxes")
 
-        def framed():
-            view = page.js("window.cndtViewer.view()")
-            expect(20 <= view["elevation"] <= 80, f"the start view is edge-on or straight down: {view}")
-            bounds = page.js("window.cndtViewer.bounds()")
-            centre = [(bounds["min"][a] + bounds["max"][a]) / 2 for a in range(3)]
-            x, y = page.project(centre)
-            expect(280 < x < WIDTH and 0 < y < HEIGHT, f"the map's centre is at ({x:.0f}, {y:.0f}), not in view")
+    def framed():
+        view = page.js("window.cndtViewer.view()")
+        expect(20 <= view["elevation"] <= 80, f"the start view is edge-on or straight down: {view}")
+        bounds = page.js("window.cndtViewer.bounds()")
+        centre = [(bounds["min"][a] + bounds["max"][a]) / 2 for a in range(3)]
+        x, y = page.project(centre)
+        expect(280 < x < WIDTH and 0 < y < HEIGHT, f"the map's centre is at ({x:.0f}, {y:.0f}), not in view")
 
-        roof, roof_key, clip_top = topmost_car_cell(work, cells, res)
-        roof_centre = centre_of(roof_key, res)
-        roof_top = (roof_centre[0], roof_centre[1], roof_centre[2] + res / 2)
+    roof, roof_key, clip_top = topmost_car_cell(work, cells, res)
+    roof_centre = centre_of(roof_key, res)
+    roof_top = (roof_centre[0], roof_centre[1], roof_centre[2] + res / 2)
 
-        def parked_car_colour():
-            page.js("window.cndtViewer.setColoring('label')")
-            page.look_down_at(roof_top)
-            page.js(f"window.cndtViewer.setHeightClip(-1000, {clip_top})")
-            rgb, at = page.pixel(roof_top)
-            expect(close_rgb(rgb, CAR_RGB), f"pixel {at} over the parked car is {rgb}, not the car colour {CAR_RGB}")
-            page.js("window.cndtViewer.setColoring('height')")
-            rgb, at = page.pixel(roof_top)
-            expect(not close_rgb(rgb, CAR_RGB, 20), f"coloured by height the car pixel {at} is still {rgb}")
-            page.js("window.cndtViewer.setColoring('label')")
+    def parked_car_colour():
+        page.js("window.cndtViewer.setColoring('label')")
+        page.look_down_at(roof_top)
+        page.js(f"window.cndtViewer.setHeightClip(-1000, {clip_top})")
+        rgb, at = page.pixel(roof_top)
+        expect(close_rgb(rgb, CAR_RGB), f"pixel {at} over the parked car is {rgb}, not the car colour {CAR_RGB}")
+        page.js("window.cndtViewer.setColoring('height')")
+        rgb, at = page.pixel(roof_top)
+        expect(not close_rgb(rgb, CAR_RGB, 20), f"coloured by height the car pixel {at} is still {rgb}")
+        page.js("window.cndtViewer.setColoring('label')")
 
-        def click_shows_payload():
-            page.look_down_at(roof_top)
-            # Only the roof's layer of cells: the click can hit no other cell.
-            page.js(f"window.cndtViewer.setHeightClip({roof_centre[2] - 0.05}, {roof_centre[2] + 0.05})")
-            page.render()
-            x, y = page.project(roof_top)
-            browser.click(x, y)
-            browser.wait_for("!document.getElementById('inspector').hidden", 10)
-            rows = page.inspector()
-            expect(f"({roof_key[0]}, {roof_key[1]}, {roof_key[2]}), depth 16" in rows.get("key", ""),
-                   f"key {rows.get('key')} is not {roof_key}")
-            expect("({:.3f}, {:.3f}, {:.3f})".format(*roof_centre) in rows.get("centre", ""),
-                   f"centre {rows.get('centre')} is not {roof_centre}")
-            expect(rows.get("occupancy", "").startswith(f"{roof['occupancy']:.4f}"),
-                   f"occupancy {rows.get('occupancy')} is not {roof['occupancy']:.4f}")
-            instance = roof["label"] >> 16
-            expect(rows.get("label", "").startswith(f"car ({CAR_CLASS}), instance {instance}"),
-                   f"label {rows.get('label')} is not car instance {instance}")
-            expect(f"car #{instance}:" in rows.get("histogram", ""), f"histogram {rows.get('histogram')} has no car #{instance}")
-            cluster = rows.get("cluster", "")
-            expect(cluster.startswith(f"{roof['cluster']}:") if roof["cluster"] else cluster == "none",
-                   f"cluster {cluster} is not {roof['cluster']}")
-            mean = [float(v) for v in re.findall(r"-?\d+\.\d+", rows.get("mean", ""))]
-            expect(len(mean) == 3 and all(abs(m - roof[a]) < 0.0015 for m, a in zip(mean, "xyz")),
-                   f"mean {rows.get('mean')} is not ({roof['x']:.3f}, {roof['y']:.3f}, {roof['z']:.3f})")
-            expect(float(rows.get("points", "0")) > 0, f"points N {rows.get('points')}")
-            for field in ("covariance", "membership", "hits", "passes", "gaussian"):
-                expect(field in rows, f"the payload has no {field} row: {rows}")
-            expect(len(re.findall(r"e[-+]\d+", rows["covariance"])) == 9, f"covariance {rows['covariance']} is not 3 x 3")
+    def click_shows_payload():
+        page.look_down_at(roof_top)
+        # Only the roof's layer of cells: the click can hit no other cell.
+        page.js(f"window.cndtViewer.setHeightClip({roof_centre[2] - 0.05}, {roof_centre[2] + 0.05})")
+        page.render()
+        x, y = page.project(roof_top)
+        browser.click(x, y)
+        browser.wait_for("!document.getElementById('inspector').hidden", 10)
+        rows = page.inspector()
+        expect(f"({roof_key[0]}, {roof_key[1]}, {roof_key[2]}), depth 16" in rows.get("key", ""),
+               f"key {rows.get('key')} is not {roof_key}")
+        expect("({:.3f}, {:.3f}, {:.3f})".format(*roof_centre) in rows.get("centre", ""),
+               f"centre {rows.get('centre')} is not {roof_centre}")
+        expect(rows.get("occupancy", "").startswith(f"{roof['occupancy']:.4f}"),
+               f"occupancy {rows.get('occupancy')} is not {roof['occupancy']:.4f}")
+        instance = roof["label"] >> 16
+        expect(rows.get("label", "").startswith(f"car ({CAR_CLASS}), instance {instance}"),
+               f"label {rows.get('label')} is not car instance {instance}")
+        expect(f"car #{instance}:" in rows.get("histogram", ""), f"histogram {rows.get('histogram')} has no car #{instance}")
+        cluster = rows.get("cluster", "")
+        expect(cluster.startswith(f"{roof['cluster']}:") if roof["cluster"] else cluster == "none",
+               f"cluster {cluster} is not {roof['cluster']}")
+        mean = [float(v) for v in re.findall(r"-?\d+\.\d+", rows.get("mean", ""))]
+        expect(len(mean) == 3 and all(abs(m - roof[a]) < 0.0015 for m, a in zip(mean, "xyz")),
+               f"mean {rows.get('mean')} is not ({roof['x']:.3f}, {roof['y']:.3f}, {roof['z']:.3f})")
+        expect(float(rows.get("points", "0")) > 0, f"points N {rows.get('points')}")
+        for field in ("covariance", "membership", "hits", "passes", "gaussian"):
+            expect(field in rows, f"the payload has no {field} row: {rows}")
+        expect(len(re.findall(r"e[-+]\d+", rows["covariance"])) == 9, f"covariance {rows['covariance']} is not 3 x 3")
 
-        def gaussians():
-            page.js("window.cndtViewer.setHeightClip(-1000, 1000)")
-            page.look_down_at(roof_top, 15)
-            page.js("window.cndtViewer.setGaussians(true)")
-            page.render()
-            n = page.js("window.cndtViewer.counts().ellipsoids")
-            expect(n > 0, "no Gaussian drawn near the car")
-            page.js("window.cndtViewer.setGaussians(false)")
+    def gaussians():
+        page.js("window.cndtViewer.setHeightClip(-1000, 1000)")
+        page.look_down_at(roof_top, 15)
+        page.js("window.cndtViewer.setGaussians(true)")
+        page.render()
+        n = page.js("window.cndtViewer.counts().ellipsoids")
+        expect(n > 0, "no Gaussian drawn near the car")
+        page.js("window.cndtViewer.setGaussians(false)")
 
-        checks.run("page loads", lambda: None)
-        checks.run("canvas is not blank", not_blank)
-        checks.run("camera starts framed on the map, not edge-on", framed)
-        checks.run("pixel over a parked car has the car colour", parked_car_colour)
-        checks.run("click on a car cell shows its payload", click_shows_payload)
-        checks.run("Gaussians drawn on demand", gaussians)
-        errors = [line for line in browser.console() if line.startswith(("error", "exception"))]
-        checks.run("no errors in the console", lambda: expect(not errors, "\n".join(errors)))
+    checks.run("page loads", lambda: None)
+    checks.run("canvas is not blank", not_blank)
+    checks.run("camera starts framed on the map, not edge-on", framed)
+    checks.run("pixel over a parked car has the car colour", parked_car_colour)
+    checks.run("click on a car cell shows its payload", click_shows_payload)
+    checks.run("Gaussians drawn on demand", gaussians)
+    errors = [line for line in browser.console() if line.startswith(("error", "exception"))]
+    checks.run("no errors in the console", lambda: expect(not errors, "\n".join(errors)))
     return checks.failed
 
 
-def check_diff(work, screenshot):
+def check_diff(work, browser, screenshot):
     checks = Checks()
     text = open(f"{work}/diff.txt").read()
-    with Chromium(width=WIDTH, height=HEIGHT) as browser:
-        page = Page(browser, f"{work}/diff.html")
-        res = page.res
-        before = {key_of(c, res): c for c in read_ply(f"{work}/a.ply")}
-        after = {key_of(c, res): c for c in read_ply(f"{work}/b.ply")}
-        removed = [k for k in before if k not in after]
+    browser.events.clear()
+    page = Page(browser, f"{work}/diff.html")
+    res = page.res
+    before = {key_of(c, res): c for c in read_ply(f"{work}/a.ply")}
+    after = {key_of(c, res): c for c in read_ply(f"{work}/b.ply")}
+    removed = [k for k in before if k not in after]
 
-        def counts_match_cli():
-            cli_removed, cli_added = cli_count(text, "removed"), cli_count(text, "added")
-            counts = page.js("window.cndtViewer.counts()")
-            shown = page.js("document.querySelector('[data-field=removed-count]').textContent")
-            expect(counts["removed"] == cli_removed, f"the page counts {counts['removed']} removed cells, the CLI {cli_removed}")
-            expect(int(shown.replace(",", "")) == cli_removed, f"the page shows {shown} removed cells, the CLI {cli_removed}")
-            expect(counts["added"] == cli_added, f"the page counts {counts['added']} added cells, the CLI {cli_added}")
-            # And both agree with the cells themselves (occupied leaves, all of depth 16 here).
-            expect(len(removed) == cli_removed, f"{len(removed)} cells of a.ply are not in b.ply, the CLI says {cli_removed}")
-            expect(cli_removed > 0, "the update removed nothing: the test scene has no departed car")
+    def counts_match_cli():
+        cli_removed, cli_added = cli_count(text, "removed"), cli_count(text, "added")
+        counts = page.js("window.cndtViewer.counts()")
+        shown = page.js("document.querySelector('[data-field=removed-count]').textContent")
+        expect(counts["removed"] == cli_removed, f"the page counts {counts['removed']} removed cells, the CLI {cli_removed}")
+        expect(int(shown.replace(",", "")) == cli_removed, f"the page shows {shown} removed cells, the CLI {cli_removed}")
+        expect(counts["added"] == cli_added, f"the page counts {counts['added']} added cells, the CLI {cli_added}")
+        # And both agree with the cells themselves (occupied leaves, all of depth 16 here).
+        expect(len(removed) == cli_removed, f"{len(removed)} cells of a.ply are not in b.ply, the CLI says {cli_removed}")
+        expect(cli_removed > 0, "the update removed nothing: the test scene has no departed car")
 
-        def objects_listed():
-            cli_objects = re.findall(r"^  (\S.*?): (\d+) of (\d+)$", text, re.M)
-            expect(cli_objects, f"the CLI lists no removed object:\n{text}")
-            items = page.js("[...document.querySelectorAll('#removed-objects li')].map(e => e.textContent)")
-            for name, n, total in cli_objects:
-                if name.startswith("..."):
-                    continue
-                page_name = re.sub(r" \(cluster (\d+)\)", r", cluster \1", name)
-                expect(f"{page_name}: {n} of {total} cells" in items, f"the page does not list '{name}: {n} of {total}': {items[:5]}")
-            departed = {int(o["instance"]) for o in read_csv(f"{work}/sim/sequences/01/objects.csv") if o["status"] == "left"}
-            listed = {int(i) for i in re.findall(r"^car (\d+):", "\n".join(items), re.M)}
-            expect(departed & listed, f"none of the departed cars {sorted(departed)} is listed: {items[:8]}")
-
-        # A removed cell that is the top of its column in a.ot, on a departed car if there is one.
+    def objects_listed():
+        cli_objects = re.findall(r"^  (\S.*?): (\d+) of (\d+)$", text, re.M)
+        expect(cli_objects, f"the CLI lists no removed object:\n{text}")
+        items = page.js("[...document.querySelectorAll('#removed-objects li')].map(e => e.textContent)")
+        for name, n, total in cli_objects:
+            if name.startswith("..."):
+                continue
+            page_name = re.sub(r" \(cluster (\d+)\)", r", cluster \1", name)
+            expect(f"{page_name}: {n} of {total} cells" in items, f"the page does not list '{name}: {n} of {total}': {items[:5]}")
         departed = {int(o["instance"]) for o in read_csv(f"{work}/sim/sequences/01/objects.csv") if o["status"] == "left"}
-        on_car = [k for k in removed if before[k]["label"] >> 16 in departed] or removed
-        target = max(on_car, key=lambda k: k[2]) if on_car else None
+        listed = {int(i) for i in re.findall(r"^car (\d+):", "\n".join(items), re.M)}
+        expect(departed & listed, f"none of the departed cars {sorted(departed)} is listed: {items[:8]}")
 
-        def removed_cell_is_red():
-            expect(target, "no removed cell")
-            centre = centre_of(target, res)
-            page.look_down_at((centre[0], centre[1], centre[2] + res / 2))
-            page.js(f"window.cndtViewer.setHeightClip({centre[2] - 0.05}, {centre[2] + 0.05})")
-            rgb, at = page.pixel((centre[0], centre[1], centre[2] + res / 2))
-            expect(close_rgb(rgb, REMOVED_RGB), f"pixel {at} over removed cell {target} is {rgb}, not {REMOVED_RGB}")
-            x, y = page.project((centre[0], centre[1], centre[2] + res / 2))
-            browser.click(x, y)
-            browser.wait_for("!document.getElementById('inspector').hidden", 10)
-            rows = page.inspector()
-            expect("removed by the update" in rows.get("change", ""), f"the inspector says {rows.get('change')}")
-            expect(f"({target[0]}, {target[1]}, {target[2]})" in rows.get("key", ""), f"clicked {rows.get('key')}, not {target}")
+    # A removed cell that is the top of its column in a.ot, on a departed car if there is one.
+    departed = {int(o["instance"]) for o in read_csv(f"{work}/sim/sequences/01/objects.csv") if o["status"] == "left"}
+    on_car = [k for k in removed if before[k]["label"] >> 16 in departed] or removed
+    target = max(on_car, key=lambda k: k[2]) if on_car else None
 
-        def views_switch():
+    def removed_cell_is_red():
+        expect(target, "no removed cell")
+        centre = centre_of(target, res)
+        page.look_down_at((centre[0], centre[1], centre[2] + res / 2))
+        page.js(f"window.cndtViewer.setHeightClip({centre[2] - 0.05}, {centre[2] + 0.05})")
+        rgb, at = page.pixel((centre[0], centre[1], centre[2] + res / 2))
+        expect(close_rgb(rgb, REMOVED_RGB), f"pixel {at} over removed cell {target} is {rgb}, not {REMOVED_RGB}")
+        x, y = page.project((centre[0], centre[1], centre[2] + res / 2))
+        browser.click(x, y)
+        browser.wait_for("!document.getElementById('inspector').hidden", 10)
+        rows = page.inspector()
+        expect("removed by the update" in rows.get("change", ""), f"the inspector says {rows.get('change')}")
+        expect(f"({target[0]}, {target[1]}, {target[2]})" in rows.get("key", ""), f"clicked {rows.get('key')}, not {target}")
+
+    def views_switch():
+        page.js("window.cndtViewer.setHeightClip(-1000, 1000)")
+        page.js("window.cndtViewer.setView(window.cndtViewer.view())")
+        drawn = {}
+        for view in ("first", "second", "changes"):
+            page.js(f"window.cndtViewer.setDiffView('{view}')")
+            drawn[view] = page.js("window.cndtViewer.render().boxes")
+        expect(all(drawn.values()), f"a view draws nothing: {drawn}")
+
+    checks.run("page loads", lambda: None)
+    checks.run("removed and added counts are the CLI's", counts_match_cli)
+    checks.run("objects that lost cells are listed", objects_listed)
+    checks.run("a removed cell is drawn red and says so on a click", removed_cell_is_red)
+    checks.run("first map, second map and changes views", views_switch)
+    if screenshot:
+        def take():
+            objects = page.header["diff"]["objects"]
+            centre = objects[0]["centre"] if objects else None
+            page.js("window.cndtViewer.setDiffView('changes')")
             page.js("window.cndtViewer.setHeightClip(-1000, 1000)")
-            page.js("window.cndtViewer.setView(window.cndtViewer.view())")
-            drawn = {}
-            for view in ("first", "second", "changes"):
-                page.js(f"window.cndtViewer.setDiffView('{view}')")
-                drawn[view] = page.js("window.cndtViewer.render().boxes")
-            expect(all(drawn.values()), f"a view draws nothing: {drawn}")
-
-        checks.run("page loads", lambda: None)
-        checks.run("removed and added counts are the CLI's", counts_match_cli)
-        checks.run("objects that lost cells are listed", objects_listed)
-        checks.run("a removed cell is drawn red and says so on a click", removed_cell_is_red)
-        checks.run("first map, second map and changes views", views_switch)
-        if screenshot:
-            def take():
-                objects = page.header["diff"]["objects"]
-                centre = objects[0]["centre"] if objects else None
-                page.js("window.cndtViewer.setDiffView('changes')")
-                page.js("window.cndtViewer.setHeightClip(-1000, 1000)")
-                if centre:
-                    page.js(f"window.cndtViewer.setView({{target: [{centre[0]}, {centre[1]}, {centre[2]}], distance: 55, "
-                            f"azimuth: -115, elevation: 42}})")
-                    page.js("window.cndtViewer.pan(-150, 110)")  # the object below left of the inspector
-                page.render()
-                with open(screenshot, "wb") as f:
-                    f.write(browser.screenshot())
-            checks.run(f"screenshot {screenshot}", take)
-        errors = [line for line in browser.console() if line.startswith(("error", "exception"))]
-        checks.run("no errors in the console", lambda: expect(not errors, "\n".join(errors)))
+            if centre:
+                page.js(f"window.cndtViewer.setView({{target: [{centre[0]}, {centre[1]}, {centre[2]}], distance: 55, "
+                        f"azimuth: -115, elevation: 42}})")
+                page.js("window.cndtViewer.pan(-150, 110)")  # the object below left of the inspector
+            page.render()
+            with open(screenshot, "wb") as f:
+                f.write(browser.screenshot())
+        checks.run(f"screenshot {screenshot}", take)
+    errors = [line for line in browser.console() if line.startswith(("error", "exception"))]
+    checks.run("no errors in the console", lambda: expect(not errors, "\n".join(errors)))
     return checks.failed
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("what", choices=["make-maps", "single", "diff"])
+    parser.add_argument("what", choices=["make-maps", "pages", "single", "diff"])
     parser.add_argument("--work", required=True)
     parser.add_argument("--cndt")
-    parser.add_argument("--scans", type=int, default=8)
+    parser.add_argument("--scans", type=int, default=6)
     parser.add_argument("--screenshot")
     args = parser.parse_args()
     if args.what == "make-maps":
@@ -407,10 +407,20 @@ def main():
     if not find_chromium():
         print("no Chromium (Debian: apt-get install chromium): skipped")
         return SKIP
+    failed = 0
     try:
-        failed = check_single(args.work) if args.what == "single" else check_diff(args.work, args.screenshot)
+        with Chromium(width=WIDTH, height=HEIGHT) as browser:
+            if args.what in ("single", "pages"):
+                print("== the one-map page (a.ot)")
+                failed += check_single(args.work, browser)
+            if args.what in ("diff", "pages"):
+                print("== the two-map page (a.ot -> b.ot)")
+                failed += check_diff(args.work, browser, args.screenshot)
     except BrowserError as e:
         print(f"[ FAIL ] the browser: {e}")
+        return 1
+    except AssertionError as e:  # a page that does not load
+        print(f"[ FAIL ] {e}")
         return 1
     return 1 if failed else 0
 
