@@ -2,6 +2,9 @@
 # browser: headless Chromium from Debian (scripts/install-deps.sh) loads the
 # pages of small simulated maps and the checks read what it renders
 # (test_viewer.py; skipped when there is no Chromium).
+if(NOT TARGET cndt_octomap_view)  # not built (it needs io)
+  return()
+endif()
 find_package(ZLIB REQUIRED)
 cndt_add_test(test_view_cell_table SOURCES test_cell_table.cpp LIBS cndt_octomap_view)
 cndt_add_test(test_view_page SOURCES test_view_page.cpp LIBS cndt_octomap_view ZLIB::ZLIB)

@@ -64,11 +64,17 @@ int runView(const ViewArguments& a) {
   if (!a.other.empty() && sameFile(a.map, a.other))
     printWarning(a.other + " is the same file as " + a.map + ": nothing can have changed");
   checkOutputWritable(a.output);
+  // Stage lines on stderr: a map of millions of cells takes seconds per stage.
+  auto stage = [&](const std::string& what) {
+    if (!a.quiet) std::cerr << "cndt view: " << what << std::endl;
+  };
 
+  stage("reading " + a.map);
   const auto first = readClusteredNdtOcTree(a.map);
   std::unique_ptr<ClusteredNdtOcTree> second;
   std::vector<view::ViewMap> maps = {{first.get(), std::filesystem::path(a.map).filename().string()}};
   if (!a.other.empty()) {
+    stage("reading " + a.other);
     second = readClusteredNdtOcTree(a.other);
     if (std::abs(second->getResolution() - first->getResolution()) > 1e-9)
       throw InputError(a.other, "resolution " + formatNumber(second->getResolution()) + " m differs from " + a.map +
@@ -85,6 +91,7 @@ int runView(const ViewArguments& a) {
   options.compression_level = a.compression;
   options.lod.max_boxes = a.lod_boxes;
   options.title = a.title;
+  stage(std::string("writing ") + a.output + (maps.size() == 2 ? " (cells, changes, levels of detail)" : " (cells, levels of detail)"));
   const view::ViewPageSummary s = view::writeViewPage(a.output, maps, options);
   if (a.quiet) return kExitOk;
 
