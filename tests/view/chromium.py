@@ -174,8 +174,13 @@ class Chromium:
                                                    "buttons": 1 if kind == "mousePressed" else 0, "clickCount": 1})
 
     def key(self, key):
-        for kind in ("keyDown", "keyUp"):
-            self.call("Input.dispatchKeyEvent", {"type": kind, "key": key, "text": key if kind == "keyDown" else ""})
+        """Presses and releases `key` (a character, or a DOM key name such as "Escape")."""
+        printable = len(key) == 1
+        down = {"type": "keyDown" if printable else "rawKeyDown", "key": key}
+        if printable:
+            down["text"] = key
+        self.call("Input.dispatchKeyEvent", down)
+        self.call("Input.dispatchKeyEvent", {"type": "keyUp", "key": key})
 
     def screenshot(self, clip=None, scale=1.0):
         """The page as a PNG (bytes); clip = (x, y, width, height) in CSS pixels."""

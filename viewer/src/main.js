@@ -200,9 +200,13 @@ class Viewer {
     this.requestRender();
   }
 
+  // The Gaussians take the place of the boxes, which would hide them (the
+  // checkbox brings the boxes back).
   setGaussians(on) {
     this.showGaussians = on;
+    this.showBoxes = !on;
     document.getElementById('show-gaussians').checked = on;
+    document.getElementById('show-boxes').checked = !on;
     this.scheduleEllipsoids(true);
     this.requestRender();
   }
