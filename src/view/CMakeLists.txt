@@ -37,6 +37,8 @@ set(viewer_scripts
   ${viewer_dir}/src/ellipsoids.js
   ${viewer_dir}/src/picking.js
   ${viewer_dir}/src/panel.js
+  ${viewer_dir}/src/controls.js
+  ${viewer_dir}/src/api.js
   ${viewer_dir}/src/main.js)
 set(viewer_style ${viewer_dir}/src/viewer.css)
 set(viewer_page ${viewer_dir}/src/page.html)

@@ -66,11 +66,11 @@ class Viewer {
     this.orbit.sceneRadius = box.getSize(new THREE.Vector3()).length() / 2;
     this.orbit.minDistance = this.resolution;
     this.orbit.maxDistance = 20 * this.orbit.sceneRadius + 100;
-    this.buildControls();
+    buildControls(this);
     this.recolor();
     this.resize();
     window.addEventListener('resize', () => this.resize());
-    window.addEventListener('keydown', (e) => this.key(e));
+    window.addEventListener('keydown', (e) => handleKey(this, e));
     canvas.addEventListener('click', (e) => this.click(e));
     canvas.addEventListener('dblclick', (e) => this.doubleClick(e));
     this.resetView();
@@ -322,133 +322,6 @@ class Viewer {
     this.requestRender();
   }
 
-  key(e) {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const step = this.resolution;
-    const actions = {
-      1: () => this.setColoring('label'), 2: () => this.setColoring('cluster'), 3: () => this.setColoring('membership'),
-      4: () => this.setColoring('occupancy'), 5: () => this.setColoring('height'),
-      v: () => this.two && this.setDiffView(VIEWS[(VIEWS.findIndex(([v]) => v === this.diffView) + 1) % 3][0]),
-      g: () => this.setGaussians(!this.showGaussians),
-      f: () => this.setFree(!this.showFree),
-      b: () => this.setBoxClip(!this.boxClip.on),
-      ',': () => this.setBoxClip(this.boxClip.on, this.boxClip.half / 1.25),
-      '.': () => this.setBoxClip(this.boxClip.on, this.boxClip.half * 1.25),
-      '[': () => this.setHeightClip(this.heightClip.low, Math.max(this.heightClip.high - step, this.heightClip.low)),
-      ']': () => this.setHeightClip(this.heightClip.low, this.heightClip.high + step),
-      '{': () => this.setHeightClip(this.heightClip.low - step, this.heightClip.high),
-      '}': () => this.setHeightClip(Math.min(this.heightClip.low + step, this.heightClip.high), this.heightClip.high),
-      '-': () => { this.detail = Math.min(this.detail + 1, DETAIL_STEPS.length - 1); this.requestRender(); },
-      '=': () => { this.detail = Math.max(this.detail - 1, 0); this.requestRender(); },
-      '+': () => { this.detail = Math.max(this.detail - 1, 0); this.requestRender(); },
-      r: () => this.resetView(), t: () => this.topView(),
-      h: () => document.getElementById('help').classList.toggle('hidden'),
-      '?': () => document.getElementById('help').classList.toggle('hidden'),
-      escape: () => this.select(null),
-      arrowleft: () => this.orbit.rotate(0.08, 0), arrowright: () => this.orbit.rotate(-0.08, 0),
-      arrowup: () => this.orbit.rotate(0, 0.06), arrowdown: () => this.orbit.rotate(0, -0.06),
-      pageup: () => this.orbit.zoom(1 / 1.2), pagedown: () => this.orbit.zoom(1.2),
-    };
-    const action = actions[e.key.toLowerCase()] ?? actions[e.key];
-    if (!action) return;
-    if (e.target instanceof HTMLInputElement && e.key.startsWith('Arrow')) return;  // sliders keep their arrows
-    e.preventDefault();
-    action();
-  }
-
-  buildControls() {
-    document.getElementById('title').textContent = this.header.title;
-    document.getElementById('maps').innerHTML = this.layers.map((l) =>
-      `${l.info.name}: ${l.info.mode}, ${l.info.resolution} m, ${fmtInt(l.info.scans)} scans, ${fmtInt(l.info.occupied)} occupied cells, ${fmtInt(l.info.clusters)} clusters`).join('<br>');
-    this.setActiveColoring = choiceButtons(document.getElementById('coloring'),
-      COLORINGS.map((c, i) => [c, c, String(i + 1)]), (c) => this.setColoring(c));
-    if (this.two) {
-      document.getElementById('view-section').hidden = false;
-      this.setActiveView = choiceButtons(document.getElementById('view-choice'),
-        VIEWS.map(([v, text]) => [v, text, 'V']), (v) => this.setDiffView(v));
-      buildRemovedList(this);
-    }
-    const boxes = document.getElementById('show-boxes');
-    boxes.addEventListener('change', () => { this.showBoxes = boxes.checked; this.requestRender(); });
-    document.getElementById('show-gaussians').addEventListener('change', (e) => this.setGaussians(e.target.checked));
-    document.getElementById('show-free').addEventListener('change', (e) => this.setFree(e.target.checked));
-    const top = document.getElementById('clip-top'), bottom = document.getElementById('clip-bottom');
-    const size = document.getElementById('box-size'), boxClip = document.getElementById('box-clip');
-    for (const s of [top, bottom]) {
-      s.min = this.bounds.min.z;
-      s.max = this.bounds.max.z;
-      s.step = this.resolution / 2;
-    }
-    size.min = this.resolution;
-    size.max = Math.max(this.orbit.sceneRadius, 2 * this.resolution);
-    size.step = this.resolution / 2;
-    top.addEventListener('input', () => this.setHeightClip(this.heightClip.low, Number(top.value)));
-    bottom.addEventListener('input', () => this.setHeightClip(Number(bottom.value), this.heightClip.high));
-    size.addEventListener('input', () => this.setBoxClip(this.boxClip.on, Number(size.value)));
-    boxClip.addEventListener('change', () => this.setBoxClip(boxClip.checked));
-    this.syncClipControls = () => {
-      top.value = this.heightClip.high;
-      bottom.value = this.heightClip.low;
-      size.value = this.boxClip.half;
-      boxClip.checked = this.boxClip.on;
-      document.getElementById('clip-top-value').textContent = `${fmt(this.heightClip.high, 2)} m`;
-      document.getElementById('clip-bottom-value').textContent = `${fmt(this.heightClip.low, 2)} m`;
-      document.getElementById('box-size-value').textContent = `${fmt(this.boxClip.half, 1)} m`;
-    };
-    this.syncClipControls();
-    document.getElementById('inspector-close').addEventListener('click', () => this.select(null));
-  }
-
-  // ---- scripting interface -------------------------------------------------------
-  api() {
-    const v = this;
-    const deg = Math.PI / 180;
-    return {
-      ready: true,
-      header: v.header,
-      counts: () => v.counts(),
-      timing: () => v.timing,
-      bounds: () => ({ min: v.bounds.min.toArray(), max: v.bounds.max.toArray() }),
-      setView: ({ target, distance, azimuth, elevation }) =>
-        v.orbit.set({ target, distance, azimuth: azimuth === undefined ? undefined : azimuth * deg, elevation: elevation === undefined ? undefined : elevation * deg }),
-      // As a drag by (dx, dy) CSS pixels with the right button.
-      pan: (dx, dy) => v.orbit.pan(dx, dy),
-      view: () => ({ target: v.orbit.target.toArray(), distance: v.orbit.distance, azimuth: v.orbit.azimuth / deg, elevation: v.orbit.elevation / deg }),
-      setColoring: (name) => v.setColoring(name),
-      setDiffView: (name) => v.setDiffView(name),
-      setHeightClip: (low, high) => v.setHeightClip(low, high),
-      setBoxClip: (on, half) => v.setBoxClip(on, half),
-      setGaussians: (on) => v.setGaussians(on),
-      // Boxes at least `px` pixels wide (0.5, 1, 2, 4, 8, 16); 2 by default, 4 on software WebGL.
-      setDetail: (px) => { v.detail = Math.max(0, DETAIL_STEPS.indexOf(px)); v.requestRender(); },
-      // CSS pixel of a world point, [x, y].
-      project: (p) => {
-        const q = new THREE.Vector3(p[0], p[1], p[2]).project(v.camera);
-        const r = v.canvas.getBoundingClientRect();
-        return [r.left + ((q.x + 1) / 2) * r.width, r.top + ((1 - q.y) / 2) * r.height];
-      },
-      render: () => { v.renderNow(); return v.drawn; },
-      // Renders n frames while turning, each waited for (a pixel read back).
-      measureFrames: (n = 60) => {
-        const gl = v.renderer.getContext();
-        const pixel = new Uint8Array(4);
-        const times = [], cpu = [];
-        for (let i = 0; i < n; ++i) {
-          v.orbit.azimuth += (2 * Math.PI) / n;
-          v.orbit.update();
-          const t0 = performance.now();
-          v.renderNow();  // levels chosen, draw calls issued
-          cpu.push(performance.now() - t0);
-          gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);  // waits for the frame
-          times.push(performance.now() - t0);
-        }
-        const sorted = (a) => a.slice().sort((x, y) => x - y);
-        const t = sorted(times), c = sorted(cpu);
-        return { frames: n, median: t[n >> 1], p90: t[Math.floor(n * 0.9)], cpuMedian: c[n >> 1], drawn: v.drawn.boxes,
-                 chunks: v.drawn.chunks };
-      },
-    };
-  }
 }
 
 function softwareRenderer() {
@@ -488,7 +361,7 @@ async function main() {
     viewer.timing = times;
     viewer.updateStats();
     status.classList.add('done');
-    window.cndtViewer = viewer.api();
+    window.cndtViewer = scriptingInterface(viewer);
   } catch (e) {
     console.error(e);
     const webgl = /WebGL|context/i.test(String(e)) ? '\nThis browser could not start WebGL; try another browser or enable hardware acceleration.' : '';
