@@ -12,12 +12,8 @@ find_program(CNDT_CONVERT_OCTREE convert_octree)
 find_program(CNDT_COMPARE_OCTREES compare_octrees)
 find_program(CNDT_GRAPH2TREE graph2tree)
 
-set(suites basics map update export info bad_input progress crash_safety)
-if(TARGET cndt_octomap_view)
-  list(APPEND suites view)
-endif()
-foreach(suite ${suites})
-  cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io $<TARGET_NAME_IF_EXISTS:cndt_octomap_view>)
+foreach(suite basics map update export info bad_input progress crash_safety)
+  cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io)
   target_compile_definitions(test_cli_${suite} PRIVATE
     CNDT_EXE="$<TARGET_FILE:cndt>"
     CNDT_PROJECT_VERSION="${PROJECT_VERSION}"
@@ -26,3 +22,10 @@ foreach(suite ${suites})
     CNDT_GRAPH2TREE="$<$<BOOL:${CNDT_GRAPH2TREE}>:${CNDT_GRAPH2TREE}>")
   add_dependencies(test_cli_${suite} cndt)
 endforeach()
+
+# `cndt view`, built with the view module.
+if(TARGET cndt_octomap_view)
+  cndt_add_test(test_cli_view SOURCES test_view.cpp LIBS cndt_octomap_io cndt_octomap_view)
+  target_compile_definitions(test_cli_view PRIVATE CNDT_EXE="$<TARGET_FILE:cndt>")
+  add_dependencies(test_cli_view cndt)
+endif()
