@@ -22,3 +22,10 @@ foreach(suite basics map update export info bad_input progress crash_safety clea
     CNDT_GRAPH2TREE="$<$<BOOL:${CNDT_GRAPH2TREE}>:${CNDT_GRAPH2TREE}>")
   add_dependencies(test_cli_${suite} cndt)
 endforeach()
+
+# `cndt view`, built with the view module.
+if(TARGET cndt_octomap_view)
+  cndt_add_test(test_cli_view SOURCES test_view.cpp LIBS cndt_octomap_io cndt_octomap_view)
+  target_compile_definitions(test_cli_view PRIVATE CNDT_EXE="$<TARGET_FILE:cndt>")
+  add_dependencies(test_cli_view cndt)
+endif()
