@@ -12,8 +12,9 @@
 #   FRAMES   FIRST:LAST[:STEP] passed to `cndt eval --frames` (all scans)
 #   DYNAMIC_SCORING  scoring options of `cndt eval dynamic`; the default is
 #            the definition the published tables were made with (cell rule,
-#            2.5-120 m, classes 0 and 1 left out); "" scores by the DynamicMap
-#            Benchmark's definition (both rules, 50 m, every class)
+#            2.5-120 m, classes 0 and 1 left out, occupancy alone); ""
+#            scores by the DynamicMap Benchmark's definition (both rules,
+#            50 m, every class) with the Gaussian gate of `cndt eval`
 
 EXPERIMENTS_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 PROJECT_DIR=$(dirname "$EXPERIMENTS_DIR")
@@ -33,7 +34,7 @@ JOBS=${JOBS:-2}
 WORK=${WORK:-${TMPDIR:-/tmp}/cndt-experiments}
 RESULTS=${RESULTS:-$EXPERIMENTS_DIR/results}
 FRAMES=${FRAMES:-}
-DYNAMIC_SCORING=${DYNAMIC_SCORING---rules cell --score-min-range 2.5 --score-max-range 120 --ignore-classes 0,1}
+DYNAMIC_SCORING=${DYNAMIC_SCORING---rules cell --score-min-range 2.5 --score-max-range 120 --ignore-classes 0,1 --gaussian-gate 0}
 mkdir -p "$WORK" "$RESULTS"
 
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }

@@ -66,7 +66,7 @@ add_test(NAME Package.ConsumerProjectBuildsAgainstInstall
 set_tests_properties(Package.ConsumerProjectBuildsAgainstInstall PROPERTIES TIMEOUT 600)
 
 # Modules add their suites here.
-foreach(module io sim eval localization view cli)
+foreach(module io sim registration eval localization view cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST CNDT_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

@@ -439,6 +439,54 @@ TEST(NdtRayModel, CellWithoutGaussianTakesMissEvidencePerPoint) {
   EXPECT_EQ(tree.lastScanStats().local_cells, 1u);
 }
 
+// Two points of a sparse surface (a wall far off, a branch) in one cell: too
+// few for a Gaussian. Then rays pass through that cell, as rays pass just in
+// front of a surface when the pose is a few centimetres off.
+float sparseCellAfterPasses(const NdtSensorModel& base) {
+  ClusteredNdtOcTree tree(0.5);
+  tree.setUpdateMode(UpdateMode::NdtOm);
+  NdtSensorModel model = base;
+  model.min_range_m = 0.0;
+  tree.setSensorModel(model);
+  octomap::Pointcloud two;
+  two.push_back(10.1f, 0.1f, 0.1f);
+  two.push_back(10.3f, 0.3f, 0.2f);
+  tree.insertPointCloud(two, octomap::point3d(0.1f, 0.1f, 0.1f));
+  for (int scan = 0; scan < 2; ++scan) {
+    std::vector<Eigen::Vector3d> through;
+    for (int i = 0; i < 5; ++i) through.emplace_back(10.1 + 0.05 * i, 0.1 + 0.04 * scan, 0.3);
+    castThrough(tree, Eigen::Vector3d(0.1, 0.1, 0.3), through);
+  }
+  return tree.search(10.2, 0.2, 0.2)->getLogOdds();
+}
+
+TEST(NdtRayModel, CleaningSparesCellsWithoutAGaussianFromPassingRays) {
+  EXPECT_LT(sparseCellAfterPasses(NdtSensorModel::kitti()), 0.0f);     // eroded: 2 hits, 10 misses of 0.4
+  EXPECT_GT(sparseCellAfterPasses(NdtSensorModel::cleaning()), 0.3f);  // 10 misses of 0.49 cost 0.4
+}
+
+TEST(NdtRayModel, CleaningStillClearsACellWhoseGaussianTheRaysPass) {
+  // The patch of a parked car that left: its Gaussian judges the rays, as
+  // in the mapping settings, so it goes within a few scans.
+  ClusteredNdtOcTree tree(0.5);
+  tree.setUpdateMode(UpdateMode::NdtOm);
+  NdtSensorModel model = NdtSensorModel::cleaning();
+  model.min_range_m = 0.0;
+  tree.setSensorModel(model);
+  octomap::Pointcloud patch;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) patch.push_back(0.03f + 0.06f * i, 0.03f + 0.06f * j, 0.05f);
+  tree.insertPointCloud(patch, octomap::point3d(0.25f, 0.25f, 6.0f));
+  int scans = 0;
+  for (; scans < 10 && tree.isNodeOccupied(patchCell(tree)); ++scans) {
+    std::vector<Eigen::Vector3d> on_patch;
+    for (int i = 0; i < 8; ++i) on_patch.emplace_back(0.15 + 0.02 * scans, 0.07 + 0.05 * i, 0.05);
+    castThrough(tree, Eigen::Vector3d(-6.0, 0.25, 3.0), on_patch);
+  }
+  EXPECT_FALSE(tree.isNodeOccupied(patchCell(tree)));
+  EXPECT_LE(scans, 6);
+}
+
 TEST(NdtRayModel, LabelHistogramsMatchTheRealLabelledScan) {
   const std::string seq = test::dataPath("semantickitti/sequences/07");
   const auto bin = io::readKittiBin(seq + "/velodyne/000964.bin");

@@ -1,10 +1,14 @@
 # The cndt command (issue 4): one executable, git-style subcommands. Each
 # subcommand is one file in cndt/commands/ that registers itself
 # (cndt/Command.h); options shared between subcommands live in cndt/options/.
-if("io" IN_LIST CNDT_SKIP_MODULES)
-  message(STATUS "cndt command not built: it needs the io module (CNDT_SKIP_MODULES contains io)")
-  return()
-endif()
+# `cndt map` reads logs (io), refines poses (registration) and writes
+# trajectories (localization's TUM format): those three it cannot do without.
+foreach(required io registration localization)
+  if(NOT TARGET cndt_octomap_${required})
+    message(STATUS "cndt command not built: it needs the ${required} module (CNDT_SKIP_MODULES contains it)")
+    return()
+  endif()
+endforeach()
 
 find_package(CLI11 CONFIG REQUIRED)
 
@@ -32,7 +36,8 @@ add_executable(cndt
 target_include_directories(cndt PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/cndt
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cndt PRIVATE cndt_octomap cndt_octomap_io CLI11::CLI11)
+target_link_libraries(cndt PRIVATE cndt_octomap cndt_octomap_io cndt_octomap_registration cndt_octomap_localization
+  CLI11::CLI11)
 # Subcommands of the optional modules (each registers itself): built with
 # their module, so a partial build (CNDT_SKIP_MODULES) still has a cndt.
 foreach(pair sim:SimCommand eval:EvalCommand localization:LocalizeCommand view:ViewCommand)

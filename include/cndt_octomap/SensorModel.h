@@ -88,6 +88,22 @@ struct NdtSensorModel {
     m.decisive_needs_free_evidence = false;
     return m;
   }
+  /// The settings recommended for cleaning maps of dynamic objects (with
+  /// pose refinement and a fine resolution, docs/cleaning.md): kitti() with
+  /// a near-neutral p_miss = 0.49 and a deeper free clamp of -30. With a few
+  /// centimetres of residual pose error, rays pass just in front of walls,
+  /// parked cars and vegetation through cells that hold too few points for
+  /// a Gaussian yet; at the mapping default p_miss = 0.4 each such pass
+  /// erodes the static world. A moving object's cells are hit often enough
+  /// to have Gaussians, so the rays through it still clear it through the
+  /// NDT pass model (eta), and with it its cluster. The deeper clamp lets
+  /// space seen free for long resist a few stray hits.
+  static NdtSensorModel cleaning() {
+    NdtSensorModel m = kitti();
+    m.prob_miss = 0.49;
+    m.clamp_min_log_odds = -30.0;
+    return m;
+  }
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const;
 };

@@ -9,6 +9,7 @@
 #include "cndt_octomap/eval/RadiusSearch.h"
 #include "cndt_octomap/io/PointMask.h"
 #include "cndt_octomap/io/Scan.h"
+#include "cndt_octomap/registration/PoseRefiner.h"
 #include "cndt_octomap/sim/GroundTruth.h"
 
 namespace cndt::eval {
@@ -45,6 +46,23 @@ std::string maskFolderFor(const std::string& sequence, const ScoringSettings& s)
   return io::findDefaultMaskFolder(sequence);
 }
 
+// A scan as the map takes it: with pose refinement, registered against the
+// map first (refiner non-null), its correction kept in `corrections`.
+io::Scan readForMap(const io::ScanSource& source, size_t position, const ClusteredNdtOcTree& map,
+                    registration::PoseRefiner* refiner, std::vector<Eigen::Isometry3d>* corrections) {
+  io::Scan scan = source.read(position);
+  if (refiner) {
+    const auto c = refiner->refine(map, scan.points, scan.origin, scan.T_world_sensor);
+    if (corrections) corrections->push_back(c.correction);
+  }
+  return scan;
+}
+
+std::unique_ptr<registration::PoseRefiner> refinerFor(const MapVariant& variant, const ClusteredNdtOcTree& map) {
+  if (!variant.refine_poses) return nullptr;
+  return std::make_unique<registration::PoseRefiner>(registration::ScanMatchSettings::forMap(map));
+}
+
 // Both rules' decisions per object, merged by label (objectRemoval sorts them alike).
 std::vector<ObjectScore> objectScores(const GroundTruthCloud& gt, const std::vector<uint8_t>& cell,
                                       const std::vector<uint8_t>* benchmark) {
@@ -60,30 +78,48 @@ std::vector<ObjectScore> objectScores(const GroundTruthCloud& gt, const std::vec
 
 // The accuracy pass: every scan classified by the final map, its kept points
 // into the output cloud, its ground-truth points with the cell rule's decision.
+// With refined poses (corrections, one per position) a scan is classified
+// where the map put it, while the output cloud and the benchmark rule stay
+// in the input's frame, as a cleaned cloud is written (cndt clean); the
+// residual cells are looked up with the ground truth where the map put it.
 void scoreRun(const ClusteredNdtOcTree& map, const io::ScanSource& source, const std::vector<size_t>& positions,
-              const RunSettings& settings, DynamicRun& run, size_t& done, const ScanCallback& progress) {
+              const std::vector<Eigen::Isometry3d>& corrections, const RunSettings& settings, DynamicRun& run,
+              size_t& done, const ScanCallback& progress) {
   const ScoringSettings& s = settings.scoring;
   ClassifySettings classify = s.classify;
   classify.threads = settings.threads;
   RadiusSearch output(s.radius_m);
   GroundTruthCloud gt;
+  GroundTruthCloud gt_in_map;  // the same points where the map put them (with corrections only)
+  const bool corrected = !corrections.empty();
   std::vector<uint8_t> cell_kept;
-  for (size_t position : positions) {
-    const io::Scan scan = source.read(position);
-    const std::vector<uint8_t> kept = classifyPoints(map, scan.points, classify);
+  for (size_t k = 0; k < positions.size(); ++k) {
+    const io::Scan scan = source.read(positions[k]);
+    octomap::Pointcloud in_map;
+    if (corrected) {
+      in_map = scan.points;
+      registration::moveRigidly(in_map, corrections[k]);
+    }
+    const std::vector<uint8_t> kept = classifyPoints(map, corrected ? in_map : scan.points, classify);
     for (size_t i = 0; i < kept.size(); ++i)
       if (kept[i]) {
         ++run.output_points;
         if (s.benchmark_rule) output.add(scan.points[i]);
       }
     if (!scan.labels.empty())
-      for (size_t i : addGroundTruth(gt, scan.points, scan.labels, scan.origin, scan.mask, s.ground_truth))
+      for (size_t i : addGroundTruth(gt, scan.points, scan.labels, scan.origin, scan.mask, s.ground_truth)) {
         cell_kept.push_back(kept[i]);
+        if (corrected) gt_in_map.points.push_back(in_map[i]);
+      }
     if (progress) progress(++done);
   }
   run.accuracy = countAccuracy(gt, cell_kept);
   run.accuracy_measured = true;
-  run.residual_dynamic_cells = residualDynamicCells(map, gt);
+  if (corrected) {
+    gt_in_map.dynamic = gt.dynamic;
+    gt_in_map.labels = gt.labels;
+  }
+  run.residual_dynamic_cells = residualDynamicCells(map, corrected ? gt_in_map : gt);
   std::vector<uint8_t> benchmark_kept;
   if (s.benchmark_rule) {
     output.build();
@@ -133,19 +169,26 @@ DynamicRun runDynamicEvaluation(const std::string& sequence, const MapVariant& v
   const auto source = openLabelled(sequence, settings, run.mask_folder);
   const std::vector<size_t> positions = selected(*source, sequence, settings.scans);
   auto map = makeMap(variant, settings.resolution_m, settings.threads);
+  const auto refiner = refinerFor(variant, *map);
+  std::vector<Eigen::Isometry3d> corrections;
   size_t done = 0;
   auto t = Clock::now();
   for (size_t position : positions) {
-    const io::Scan scan = source->read(position);
+    const io::Scan scan = readForMap(*source, position, *map, refiner.get(), &corrections);
     insertScan(*map, scan.points, scan.labels, scan.origin);
     ++run.scans;
     if (progress) progress(++done);
   }
   run.map_seconds = since(t);
+  if (refiner) {
+    run.scans_refined = refiner->scansRefined();
+    run.scans_rejected = refiner->scansRejected();
+    if (!corrections.empty()) run.final_correction = corrections.back();
+  }
   run.density = dynamicCellDensity(*map, run.scans);
   if (settings.accuracy) {
     t = Clock::now();
-    scoreRun(*map, *source, positions, settings, run, done, progress);
+    scoreRun(*map, *source, positions, corrections, settings, run, done, progress);
     run.eval_seconds = since(t);
   }
   return run;
@@ -166,15 +209,18 @@ LifelongRun runLifelongEvaluation(const std::string& before, const std::string& 
   auto map = makeMap(variant, settings.resolution_m, settings.threads);
   LifelongRun run;
   size_t done = 0;
+  // Each traversal brings its own pose error: a refiner of its own.
+  auto refiner = refinerFor(variant, *map);
   for (size_t position : first_positions) {
-    const io::Scan scan = first->read(position);
+    const io::Scan scan = readForMap(*first, position, *map, refiner.get(), nullptr);
     insertScan(*map, scan.points, scan.labels, scan.origin);
     ++run.scans_before;
     if (progress) progress(++done);
   }
   LifelongEvaluation evaluation(*map, truth, settings.lifelong);
+  refiner = refinerFor(variant, *map);
   for (size_t position : second_positions) {
-    const io::Scan scan = second->read(position);
+    const io::Scan scan = readForMap(*second, position, *map, refiner.get(), nullptr);
     insertScan(*map, scan.points, scan.labels, scan.origin);
     evaluation.addScan(*map, scan.points, scan.origin);
     ++run.scans_after;

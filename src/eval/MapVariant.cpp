@@ -37,8 +37,8 @@ std::string joined(const std::vector<std::string>& names) {
 
 std::vector<std::string> mapVariantModifiers() {
   return {"beta-binomial", "pearson",        "chi2-density", "share-all", "no-ghosts",
-          "keep-new-occupants", "instance-aware", "class-only", "no-clustering", "paper", "eta=X",
-          "clamp-min=X",   "evidence-decay=X", "prior=X"};
+          "keep-new-occupants", "instance-aware", "class-only", "no-clustering", "paper", "cleaning",
+          "refine", "no-refine", "eta=X", "clamp-min=X", "p-miss=X", "evidence-decay=X", "prior=X"};
 }
 
 MapVariant parseMapVariant(const std::string& spec, const MapVariant& base) {
@@ -61,6 +61,8 @@ MapVariant parseMapVariant(const std::string& spec, const MapVariant& base) {
         v.sensor_model.eta = value;
       else if (key == "clamp-min")
         v.sensor_model.clamp_min_log_odds = value;
+      else if (key == "p-miss")
+        v.sensor_model.prob_miss = value;
       else if (key == "evidence-decay")
         v.clustering.evidence_decay = value;
       else if (key == "prior")
@@ -89,7 +91,15 @@ MapVariant parseMapVariant(const std::string& spec, const MapVariant& base) {
       v.sensor_model.clamp_min_log_odds = paper.clamp_min_log_odds;
       v.sensor_model.clamp_max_log_odds = paper.clamp_max_log_odds;
       v.sensor_model.decisive_needs_free_evidence = paper.decisive_needs_free_evidence;
-    }
+    } else if (part == "cleaning") {
+      const NdtSensorModel cleaning = NdtSensorModel::cleaning();
+      v.sensor_model.prob_miss = cleaning.prob_miss;
+      v.sensor_model.clamp_min_log_odds = cleaning.clamp_min_log_odds;
+      v.refine_poses = true;
+    } else if (part == "refine")
+      v.refine_poses = true;
+    else if (part == "no-refine")
+      v.refine_poses = false;
     else
       throw std::invalid_argument("map variant '" + spec + "': unknown modifier '" + part +
                                   "' (valid: " + joined(mapVariantModifiers()) + ")");

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,6 +17,8 @@ void checkSettings(const ClassifySettings& s) {
   if (s.threads == 0) throw std::invalid_argument("classifyPoints: threads must be >= 1");
   if (!(s.max_mahalanobis >= 0.0) || !std::isfinite(s.max_mahalanobis))
     throw std::invalid_argument("classifyPoints: max_mahalanobis must be a finite number >= 0 (0: off)");
+  if (!(s.noise_floor_m >= 0.0) || !std::isfinite(s.noise_floor_m))
+    throw std::invalid_argument("classifyPoints: noise_floor_m must be a finite number >= 0");
 }
 
 }  // namespace
@@ -26,7 +29,13 @@ bool isPointKept(const ClusteredNdtOcTree& map, const octomap::point3d& point, c
   if (settings.max_mahalanobis <= 0.0 || !node->hasGaussian()) return true;
   const NdtCell& cell = *node->payload();
   const Eigen::Vector3d d = Eigen::Vector3d(point.x(), point.y(), point.z()) - cell.moments.meanVector();
-  const double d2 = d.dot(unpackSymmetric(cell.inverse_covariance) * d);
+  Eigen::Matrix3d information = unpackSymmetric(cell.inverse_covariance);
+  if (settings.noise_floor_m > 0.0) {
+    // The cell keeps the inverse of its regularised covariance.
+    const double n2 = settings.noise_floor_m * settings.noise_floor_m;
+    information = (information.inverse() + n2 * Eigen::Matrix3d::Identity()).inverse();
+  }
+  const double d2 = d.dot(information * d);
   return d2 < settings.max_mahalanobis * settings.max_mahalanobis;
 }
 

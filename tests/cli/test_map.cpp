@@ -5,6 +5,7 @@
 #include <octomap/OcTree.h>
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -190,6 +191,61 @@ TEST(CliMap, PaperPresetAndClusterClasses) {
   const auto bad = mapInput(dir, {kittiTiny(), "--pose", "identity", "--cluster-classes", "car,nonsense"}, "bad.ot");
   EXPECT_EQ(bad.run.exit_code, 2) << describe(bad.run);
   EXPECT_NE(bad.run.err.find("nonsense"), std::string::npos) << bad.run.err;
+}
+
+inline std::string kittiRaw() { return dataPath("kitti-raw-0005/sequences/00"); }
+
+// The lines of a TUM trajectory that are poses (not comments), split in fields.
+std::vector<std::vector<double>> tumLines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<double> v;
+    for (double x; fields >> x;) v.push_back(x);
+    out.push_back(v);
+  }
+  return out;
+}
+
+TEST(CliMap, CleaningRefinesPosesAndWritesTheTrajectory) {
+  TempDir dir;
+  const std::string trajectory = dir.file("refined.txt");
+  const auto m = mapInput(dir, {kittiRaw(), "--frames", "0:4", "--cleaning", "-r", "0.6", "--trajectory", trajectory,
+                                "--threads", "2"});
+  ASSERT_EQ(m.run.exit_code, 0) << describe(m.run);
+  // The cleaning sensor model, the resolution given.
+  EXPECT_DOUBLE_EQ(m.map->getResolution(), 0.6);
+  EXPECT_DOUBLE_EQ(m.map->getSensorModel().prob_miss, NdtSensorModel::cleaning().prob_miss);
+  EXPECT_DOUBLE_EQ(m.map->getSensorModel().clamp_min_log_odds, NdtSensorModel::cleaning().clamp_min_log_odds);
+  // Every scan after the first registered against the map.
+  EXPECT_NE(fieldOf(m.run.out, "poses").find("4 registered, 0 kept"), std::string::npos) << m.run.out;
+  const auto poses = tumLines(trajectory);
+  ASSERT_EQ(poses.size(), 5u);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    ASSERT_EQ(poses[i].size(), 8u);
+    EXPECT_EQ(poses[i][0], static_cast<double>(i));  // frame index as time stamp
+  }
+  // The first scan has nothing to match: its pose stays as given (identity).
+  for (int k = 1; k <= 3; ++k) EXPECT_EQ(poses[0][k], 0.0);
+  // Later ones moved by centimetres: the car drives about 0.4 m a scan.
+  EXPECT_GT(poses[4][1], 1.0);
+
+  // Without --cleaning nothing is refined; --refine-poses alone refines.
+  const auto plain = mapInput(dir, {kittiRaw(), "--frames", "0:1", "-r", "0.6"}, "plain.ot");
+  ASSERT_EQ(plain.run.exit_code, 0) << describe(plain.run);
+  EXPECT_EQ(fieldOf(plain.run.out, "poses"), "") << plain.run.out;
+  EXPECT_DOUBLE_EQ(plain.map->getSensorModel().prob_miss, NdtSensorModel::kitti().prob_miss);
+  const auto refined = mapInput(dir, {kittiRaw(), "--frames", "0:1", "-r", "0.6", "--refine-poses"}, "r.ot");
+  ASSERT_EQ(refined.run.exit_code, 0) << describe(refined.run);
+  EXPECT_NE(fieldOf(refined.run.out, "poses").find("1 registered"), std::string::npos) << refined.run.out;
+  // --cleaning picks 0.2 m unless -r is given; --no-refine-poses wins.
+  const auto fine = mapInput(dir, {kittiRaw(), "--frames", "0:0", "--cleaning", "--no-refine-poses"}, "fine.ot");
+  ASSERT_EQ(fine.run.exit_code, 0) << describe(fine.run);
+  EXPECT_DOUBLE_EQ(fine.map->getResolution(), 0.2);
+  EXPECT_EQ(fieldOf(fine.run.out, "poses"), "") << fine.run.out;
 }
 
 TEST(CliMap, ThreadCountDoesNotChangeTheMap) {

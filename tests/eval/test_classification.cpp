@@ -56,6 +56,24 @@ TEST(PointClassification, GaussianAgreementDropsPointsOffTheSurface) {
   EXPECT_EQ(eval::classifyPoints(map, points, gate), (std::vector<uint8_t>{1, 0}));
 }
 
+TEST(PointClassification, TheNoiseFloorKeepsPointsCentimetresOffAThinSurface) {
+  // The patch is a few millimetres thick: a point 4 cm above it (sensor
+  // noise, residual pose error) is many of its standard deviations away.
+  const ClusteredNdtOcTree map = roadCell();
+  octomap::Pointcloud points;
+  points.push_back(0.3f, 0.3f, 0.34f);  // 4 cm above the surface
+  points.push_back(0.3f, 0.3f, 0.5f);   // 20 cm above: a car's wheel
+  eval::ClassifySettings gate;
+  gate.max_mahalanobis = 3.0;
+  EXPECT_EQ(eval::classifyPoints(map, points, gate), (std::vector<uint8_t>{0, 0}));
+  gate.noise_floor_m = 0.03;  // 4 cm is 1.3 floors: kept; 20 cm still not
+  EXPECT_EQ(eval::classifyPoints(map, points, gate), (std::vector<uint8_t>{1, 0}));
+  EXPECT_EQ(eval::classifyPoints(map, points, eval::ClassifySettings::recommended()),
+            (std::vector<uint8_t>{1, 0}));
+  gate.noise_floor_m = -0.01;
+  EXPECT_THROW(eval::classifyPoints(map, points, gate), std::invalid_argument);
+}
+
 TEST(PointClassification, CellsWithoutAGaussianDecideByOccupancy) {
   ClusteredNdtOcTree map(0.5);
   map.updateNode(octomap::point3d(10.1f, 0.1f, 0.1f), true);  // no payload, no Gaussian

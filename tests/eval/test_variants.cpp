@@ -46,6 +46,20 @@ TEST(MapVariant, EachRuleAndClusteringSwitch) {
   EXPECT_DOUBLE_EQ(paper.sensor_model.eta, 0.5);
 }
 
+TEST(MapVariant, CleaningAndPoseRefinement) {
+  EXPECT_FALSE(eval::parseMapVariant("c-ndt-om").refine_poses);
+  const eval::MapVariant cleaning = eval::parseMapVariant("c-ndt-om+cleaning");
+  EXPECT_TRUE(cleaning.refine_poses);
+  EXPECT_DOUBLE_EQ(cleaning.sensor_model.prob_miss, NdtSensorModel::cleaning().prob_miss);
+  EXPECT_DOUBLE_EQ(cleaning.sensor_model.clamp_min_log_odds, NdtSensorModel::cleaning().clamp_min_log_odds);
+  EXPECT_DOUBLE_EQ(cleaning.sensor_model.max_range_m, NdtSensorModel::kitti().max_range_m);
+  // Left to right: the ablations of the cleaning settings.
+  EXPECT_FALSE(eval::parseMapVariant("c-ndt-om+cleaning+no-refine").refine_poses);
+  EXPECT_DOUBLE_EQ(eval::parseMapVariant("ndt-om+cleaning+p-miss=0.4").sensor_model.prob_miss, 0.4);
+  EXPECT_TRUE(eval::parseMapVariant("octomap+refine").refine_poses);
+  EXPECT_THROW(eval::parseMapVariant("ndt-om+p-miss=0.7"), std::invalid_argument);
+}
+
 TEST(MapVariant, BadSpecsNameTheProblem) {
   auto message = [](const std::string& spec) {
     try {

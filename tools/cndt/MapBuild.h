@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/io/Scan.h"
+#include "cndt_octomap/registration/PoseRefiner.h"
 #include "options/ClusteringOptions.h"
 #include "options/FrameRange.h"
 #include "options/SensorModelOptions.h"
@@ -32,6 +35,12 @@ struct MapArguments {
   std::string pose = "source";
   bool no_labels = false;
   bool quiet = false;
+  /// The settings recommended for cleaning (0.2 m unless -r is given,
+  /// NdtSensorModel::cleaning(), pose refinement); `cndt clean`'s default.
+  bool cleaning = false;
+  bool refine_poses = false;
+  bool no_refine_poses = false;
+  std::string trajectory;  // TUM file of the poses the scans were inserted with
   CLI::Option* mode_option = nullptr;
   CLI::Option* resolution_option = nullptr;
   SensorModelOptions sensor;
@@ -60,22 +69,40 @@ struct Totals {
   size_t points_out_of_range = 0;  // also outside the key space
   size_t points_nonfinite = 0;
   double update_s = 0.0;
+  /// With pose refinement: the correction of every inserted scan, in order.
+  std::vector<Eigen::Isometry3d> corrections;
+  size_t scans_refined = 0, scans_rejected = 0;
+  double refine_s = 0.0;
+  /// The pose each inserted scan went in with, and its frame index.
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<size_t> frames;
 };
 
 /// INPUT... (positional), as `cndt map` declares it.
 void addMapInputOption(CLI::App& app, MapArguments& a);
 /// Every option of `cndt map` but INPUT and -o: mode, resolution, frames,
-/// pose, labels, --update, threads, quiet, sensor model, clustering.
-void addMapBuildOptions(CLI::App& app, MapArguments& a);
+/// pose, labels, --update, threads, quiet, pose refinement, sensor model,
+/// clustering. With `cleaning_default` the cleaning settings are the default
+/// (a.cleaning is set) and --map-defaults takes `cndt map`'s instead.
+void addMapBuildOptions(CLI::App& app, MapArguments& a, bool cleaning_default = false);
+
+/// The resolution the arguments ask for (--cleaning's 0.2 m unless -r).
+double effectiveResolution(const MapArguments& a);
+/// Whether scans are registered against the map before insertion.
+bool refinesPoses(const MapArguments& a);
+/// The refiner for `tree` when the arguments ask for one, else null.
+std::unique_ptr<registration::PoseRefiner> makePoseRefiner(const MapArguments& a, const ClusteredNdtOcTree& tree);
 
 /// The tree to insert into: new, or read from --update; throws UsageError
 /// or the library's errors.
 std::unique_ptr<ClusteredNdtOcTree> setUpMapTree(const MapArguments& a);
 /// Every INPUT opened and checked, with its chosen scans; throws InputError.
 std::vector<Input> openMapInputs(const MapArguments& a);
-/// Inserts the chosen scans of every input in order, with progress on
-/// stderr and a warning per input with NaN/Inf points; false (after
-/// printing why) when interrupted by Ctrl-C.
-bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet);
+/// Inserts the chosen scans of every input in order (each registered by
+/// `refiner` first, when given), with progress on stderr and a warning per
+/// input with NaN/Inf points; false (after printing why) when interrupted
+/// by Ctrl-C.
+bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet,
+                     registration::PoseRefiner* refiner = nullptr);
 
 }  // namespace cndt::cli

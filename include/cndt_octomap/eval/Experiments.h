@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <octomap/Pointcloud.h>
 
 #include "cndt_octomap/ClusteredNdtOcTree.h"
@@ -96,6 +97,10 @@ struct DynamicRun {
   std::string mask_folder;      ///< the masks the ground truth was restricted to ("" none)
   size_t output_points = 0;     ///< points the final map keeps, over the scans
   double map_seconds = 0.0;     ///< building the map
+  /// With pose refinement: scans registered, scans that kept the carried
+  /// correction, and the correction of the last scan (world frame).
+  size_t scans_refined = 0, scans_rejected = 0;
+  Eigen::Isometry3d final_correction = Eigen::Isometry3d::Identity();
   double eval_seconds = 0.0;    ///< the SA/DA pass
 };
 

@@ -12,8 +12,13 @@
 //                           keep-new-occupants (rule 3)
 //   clustering              instance-aware | class-only | no-clustering
 //   sensor model            paper (the reference's clamp -255 and decisive
-//                           test h > p_th; other values kept)
-//   numbers                 eta=X | clamp-min=X | evidence-decay=X | prior=X
+//                           test h > p_th; other values kept) | cleaning
+//                           (NdtSensorModel::cleaning()'s p_miss and clamp,
+//                           with pose refinement)
+//   poses                   refine | no-refine (register each scan against
+//                           the map before inserting it)
+//   numbers                 eta=X | clamp-min=X | p-miss=X | evidence-decay=X |
+//                           prior=X
 //
 // Modifiers apply on top of a base (the defaults, or what the command line
 // set), left to right.
@@ -33,6 +38,9 @@ struct MapVariant {
   /// The evaluation starts from the paper's KITTI range limits, as `cndt map` does.
   NdtSensorModel sensor_model = NdtSensorModel::kitti();
   ClusteringSettings clustering;
+  /// Register each scan against the map before inserting it
+  /// (registration::PoseRefiner).
+  bool refine_poses = false;
 };
 
 /// Parses a spec on top of `base` (whose name and mode the spec replaces).

@@ -4,6 +4,10 @@
 // OUT holds the points it keeps -- the static world, the DynamicMap
 // Benchmark's <method>_output.pcd -- and DYN the ones it removes. Kept plus
 // removed are the input, point for point.
+//
+// By default the map is built with the cleaning settings (MapArguments::
+// cleaning): with pose refinement, each scan is classified where the map put
+// it, and written as it came in.
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +26,7 @@
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/PointClassification.h"
 #include "cndt_octomap/io/PointCloudPcd.h"
+#include "cndt_octomap/registration/PoseRefiner.h"
 #include "options/ClassifyOptions.h"
 
 namespace cndt::cli {
@@ -55,10 +60,10 @@ void checkArguments(const CleanArguments& a) {
   if (a.existing_map.empty()) return;
   const MapArguments& m = a.map;
   if (!m.update.empty() || m.mode_option->count() > 0 || m.resolution_option->count() > 0 || m.sensor.anyGiven() ||
-      m.clustering.anyGiven() || !a.save_map.empty())
+      m.clustering.anyGiven() || !a.save_map.empty() || m.refine_poses || !m.trajectory.empty())
     throw UsageError("--map " + a.existing_map +
-                     ": classifies with that map as it is; --update, --mode, --resolution, --save-map and the "
-                     "sensor-model and clustering options do not apply");
+                     ": classifies with that map as it is; --update, --mode, --resolution, --save-map, "
+                     "--refine-poses, --trajectory and the sensor-model and clustering options do not apply");
 }
 
 struct Split {
@@ -66,9 +71,11 @@ struct Split {
   size_t nonfinite = 0;
 };
 
-// Every chosen scan of every input, classified by the final map.
+// Every chosen scan of every input, classified by the final map; with
+// `corrections` (one per scan, in order) where the map put it.
 bool classifyInputs(const ClusteredNdtOcTree& map, const std::vector<Input>& inputs,
-                    const eval::ClassifySettings& settings, bool quiet, Split& split) {
+                    const std::vector<Eigen::Isometry3d>& corrections, const eval::ClassifySettings& settings,
+                    bool quiet, Split& split) {
   size_t total = 0;
   bool labelled = true;
   for (const Input& in : inputs) {
@@ -88,7 +95,14 @@ bool classifyInputs(const ClusteredNdtOcTree& map, const std::vector<Input>& inp
       }
       const io::Scan scan = in.source->read(position);
       split.nonfinite += scan.skipped_nonfinite;
-      const std::vector<uint8_t> kept = eval::classifyPoints(map, scan.points, settings);
+      std::vector<uint8_t> kept;
+      if (corrections.empty()) {
+        kept = eval::classifyPoints(map, scan.points, settings);
+      } else {
+        octomap::Pointcloud in_map = scan.points;
+        registration::moveRigidly(in_map, corrections[done]);
+        kept = eval::classifyPoints(map, in_map, settings);
+      }
       const bool with_labels = labelled && scan.labels.size() == scan.points.size();
       for (size_t i = 0; i < kept.size(); ++i) {
         io::PointCloudData& to = kept[i] ? split.kept : split.removed;
@@ -109,21 +123,23 @@ int runClean(const CleanArguments& a) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<Input> inputs;
   std::unique_ptr<ClusteredNdtOcTree> map;
+  Totals totals;
   if (a.existing_map.empty()) {
     map = setUpMapTree(a.map);
     inputs = openMapInputs(a.map);
     if (!a.map.quiet)
       for (const Input& in : inputs)
         std::cerr << "cndt clean: " << in.source->describe() << ", mapping " << in.positions.size() << "\n";
-    Totals totals;
-    if (!insertMapInputs(*map, inputs, totals, a.map.quiet)) return kExitInterrupted;
+    const auto refiner = makePoseRefiner(a.map, *map);
+    if (!insertMapInputs(*map, inputs, totals, a.map.quiet, refiner.get())) return kExitInterrupted;
   } else {
     map = readClusteredNdtOcTree(a.existing_map);  // FileError / MapFormatError name the file
     inputs = openMapInputs(a.map);
   }
 
   Split split;
-  if (!classifyInputs(*map, inputs, a.classify.settings(a.map.threads.threads()), a.map.quiet, split))
+  if (!classifyInputs(*map, inputs, totals.corrections, a.classify.settings(a.map.threads.threads()), a.map.quiet,
+                      split))
     return kExitInterrupted;
   if (!a.existing_map.empty() && split.nonfinite > 0)
     printWarning("skipped " + std::to_string(split.nonfinite) + " NaN/Inf points of the inputs");
@@ -161,12 +177,13 @@ CommandRunner setupClean(CLI::App& app) {
                  "Classify with this saved map instead of building one from the inputs")
       ->type_name("MAP.ot");
   app.add_option("--save-map", a->save_map, "Also write the map built from the inputs (.ot)")->type_name("MAP.ot");
-  addMapBuildOptions(app, a->map);
+  addMapBuildOptions(app, a->map, true);
   a->classify.addTo(app);
   app.footer(
-      "The map is built exactly as `cndt map` builds it from the same INPUTs and options; then every point of "
-      "the chosen scans is kept when its cell is occupied in the final map (and, with --gaussian-gate, agrees "
-      "with the cell's Gaussian), removed when the cell is free or unknown. Labels act only through the map "
+      "The map is built as `cndt map --cleaning` builds it from the same INPUTs and options (0.2 m, the "
+      "cleaning sensor model, each scan registered against the map; --map-defaults: as plain `cndt map`); then "
+      "every point of the chosen scans is kept when its cell is occupied in the final map and, in a cell with "
+      "a Gaussian, lies within --gaussian-gate of it, removed otherwise. Labels act only through the map "
       "update, never on the points themselves. Kept + removed = the input (NaN/Inf points, which no map holds, "
       "are skipped with a warning). Progress goes to stderr, the summary to stdout.\n"
       "Examples:\n"

@@ -22,6 +22,8 @@
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/io/Scan.h"
+#include "cndt_octomap/localization/TumTrajectory.h"
+#include "cndt_octomap/registration/PoseRefiner.h"
 #include "options/ClusteringOptions.h"
 #include "options/FrameRange.h"
 #include "options/SensorModelOptions.h"
@@ -55,11 +57,12 @@ std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
                        formatNumber(tree->getResolution()) + " m, and a map's resolution cannot change");
     if (a.mode_option->count() > 0) tree->setUpdateMode(updateModeFromString(a.mode));
   } else {
-    tree = std::make_unique<ClusteredNdtOcTree>(a.resolution_m);
+    tree = std::make_unique<ClusteredNdtOcTree>(effectiveResolution(a));
     tree->setUpdateMode(updateModeFromString(a.mode));
   }
   const bool keep = !a.update.empty() && carriesSettings(a.update);
-  tree->setSensorModel(a.sensor.apply(keep ? tree->getSensorModel() : NdtSensorModel::kitti()));
+  const NdtSensorModel base = a.cleaning ? NdtSensorModel::cleaning() : NdtSensorModel::kitti();
+  tree->setSensorModel(a.sensor.apply(keep ? tree->getSensorModel() : base));
   tree->setClusteringSettings(a.clustering.apply(keep ? tree->getClusteringSettings() : ClusteringSettings{}));
   tree->setThreadCount(a.threads.threads());
   return tree;
@@ -97,7 +100,8 @@ std::vector<Input> openInputs(const MapArguments& a) {
 
 // ---- step 3: one scan ------------------------------------------------------------
 
-void insertScan(ClusteredNdtOcTree& tree, Input& in, io::Scan scan, Totals& totals) {
+void insertScan(ClusteredNdtOcTree& tree, Input& in, io::Scan scan, Totals& totals,
+                registration::PoseRefiner* refiner) {
   totals.points_read += scan.points.size() + scan.skipped_nonfinite;
   totals.points_nonfinite += scan.skipped_nonfinite;
   if (scan.skipped_nonfinite > 0) {
@@ -107,8 +111,19 @@ void insertScan(ClusteredNdtOcTree& tree, Input& in, io::Scan scan, Totals& tota
   if (scan.points.size() == 0) {
     ++totals.scans_empty;
     printWarning(scan.source + ": the scan has no finite points; skipped");
+    // One correction per scan read, so that others can line them up.
+    if (refiner) totals.corrections.push_back(refiner->correction());
     return;
   }
+  if (refiner) {
+    const auto refine_start = std::chrono::steady_clock::now();
+    const registration::ScanCorrection c = refiner->refine(tree, scan.points, scan.origin, scan.T_world_sensor);
+    totals.corrections.push_back(c.correction);
+    totals.refine_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - refine_start).count();
+  }
+  totals.poses.push_back(scan.T_world_sensor);
+  totals.frames.push_back(scan.index);
   const auto start = std::chrono::steady_clock::now();
   // The tree applies the range limits, in every mode.
   if (!scan.labels.empty())
@@ -138,6 +153,16 @@ void printSummary(const MapArguments& a, const ClusteredNdtOcTree& tree, const s
   out << "points:   " << t.points_read << " read, " << t.points_used << " used, "
       << (t.points_out_of_range + t.points_nonfinite) << " skipped (" << t.points_out_of_range
       << " out of range, " << t.points_nonfinite << " NaN/Inf)\n";
+  if (!t.corrections.empty()) {
+    const Eigen::Isometry3d& last = t.corrections.back();
+    const Eigen::Vector3d o = t.poses.back().translation();
+    const Eigen::Vector3d given = last.inverse() * o;
+    char line[160];
+    std::snprintf(line, sizeof(line), "%.2f m and %.2f deg at the last scan", (o - given).norm(),
+                  Eigen::AngleAxisd(last.linear()).angle() * 180.0 / 3.14159265358979323846);
+    out << "poses:    refined against the map, " << t.scans_refined << " registered, " << t.scans_rejected
+        << " kept the carried correction; correction " << line << " (" << formatDuration(t.refine_s) << ")\n";
+  }
   out << "cells:    " << s.nodes << " nodes, " << s.leaves << " leaves, " << s.occupied_leaves << " occupied, "
       << s.payload_cells << " with payload\n";
   out << "clusters: " << s.clusters << " (largest " << s.largest_cluster << " cells)\n";
@@ -152,7 +177,8 @@ void printSummary(const MapArguments& a, const ClusteredNdtOcTree& tree, const s
 
 // ---- step 4: every scan of every input, in order ------------------------------------
 
-bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet) {
+bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet,
+               registration::PoseRefiner* refiner) {
   size_t total = 0;
   for (const Input& in : inputs) total += in.positions.size();
   installInterruptHandler();
@@ -166,11 +192,15 @@ bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& tot
                    " scans; nothing written");
         return false;
       }
-      insertScan(tree, in, in.source->read(position), totals);
+      insertScan(tree, in, in.source->read(position), totals, refiner);
       progress.update(++done);
     }
   }
   progress.finish();
+  if (refiner) {
+    totals.scans_refined = refiner->scansRefined();
+    totals.scans_rejected = refiner->scansRejected();
+  }
   for (const Input& in : inputs)
     if (in.nonfinite_points > 0)
       printWarning(in.path + ": skipped " + std::to_string(in.nonfinite_points) + " NaN/Inf points in " +
@@ -179,11 +209,24 @@ bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& tot
   return true;
 }
 
+// The poses the scans were inserted with, in TUM format; the time stamp is
+// the frame index within its input (the logs carry no common clock).
+void writeTrajectory(const std::string& path, const Totals& t, bool refined) {
+  std::vector<localization::StampedPose> poses;
+  for (size_t i = 0; i < t.poses.size(); ++i) poses.push_back({static_cast<double>(t.frames[i]), t.poses[i]});
+  localization::writeTumTrajectory(
+      path, poses,
+      std::string("sensor poses the scans were inserted with") +
+          (refined ? ", refined against the map (cndt map --refine-poses)" : ", as given") +
+          "\ntimestamp: frame index; tx ty tz qx qy qz qw: sensor to world");
+}
+
 int runMap(const MapArguments& a) {
   if (extensionOf(a.output) != ".ot")
     throw UsageError("-o " + a.output +
                      ": a map is written as .ot (export it to .bt, .pcd or .ply with `cndt export`)");
   checkOutputWritable(a.output);
+  if (!a.trajectory.empty()) checkOutputWritable(a.trajectory);
   auto tree = setUpTree(a);
   std::vector<Input> inputs = openInputs(a);
   if (tree->getUpdateMode() != UpdateMode::ClusteredNdtOm && a.clustering.anyGiven())
@@ -196,9 +239,11 @@ int runMap(const MapArguments& a) {
 
   const auto start = std::chrono::steady_clock::now();
   Totals totals;
-  if (!insertAll(*tree, inputs, totals, a.quiet)) return kExitInterrupted;
+  const auto refiner = makePoseRefiner(a, *tree);
+  if (!insertAll(*tree, inputs, totals, a.quiet, refiner.get())) return kExitInterrupted;
 
   tree->write(a.output);  // crash-safe: the old file stays until the new one is complete
+  if (!a.trajectory.empty()) writeTrajectory(a.trajectory, totals, refiner != nullptr);
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.quiet) printSummary(a, *tree, inputs, totals, total_s);
   return kExitOk;
@@ -215,7 +260,7 @@ void addInputOption(CLI::App& app, MapArguments* a) {
       ->default_str("");
 }
 
-void addBuildOptions(CLI::App& app, MapArguments* a) {
+void addBuildOptions(CLI::App& app, MapArguments* a, bool cleaning_default) {
   a->mode_option = app.add_option("--mode", a->mode,
                                   "Update model: octomap (OctoMap's own, node for node an octomap::OcTree), "
                                   "ndt-om (NDT-OM, Saarinen et al. 2013) or c-ndt-om (clustered NDT-OM). With "
@@ -243,6 +288,26 @@ void addBuildOptions(CLI::App& app, MapArguments* a) {
       ->type_name("EXISTING.ot");
   a->threads.addTo(app);
   app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
+  if (cleaning_default) {
+    a->cleaning = true;
+    app.add_flag_callback(
+        "--map-defaults", [a] { a->cleaning = false; },
+        "Build the map with `cndt map`'s defaults (0.6 m, the mapping sensor model, no pose refinement) "
+        "instead of the cleaning settings");
+  } else {
+    app.add_flag("--cleaning", a->cleaning,
+                 "The settings recommended for removing dynamic objects (docs/cleaning.md): resolution 0.2 m "
+                 "(unless -r), p_miss 0.49 and free clamp -30 (unless given), and --refine-poses");
+  }
+  app.add_flag("--refine-poses", a->refine_poses,
+               "Register each scan against the map built so far (NDT, point to distribution) before inserting "
+               "it, starting from its given pose; the correction carries to the next scan. On with the cleaning "
+               "settings");
+  app.add_flag("--no-refine-poses", a->no_refine_poses, "Insert every scan at its given pose");
+  app.add_option("--trajectory", a->trajectory,
+                 "Write the sensor pose each scan was inserted with (refined or as given) in TUM format: "
+                 "frame index, tx ty tz qx qy qz qw")
+      ->type_name("FILE.txt");
   a->sensor.addTo(app);
   a->clustering.addTo(app);
 }
@@ -255,11 +320,12 @@ CommandRunner setupMap(CLI::App& app) {
                  "new map is complete)")
       ->required()
       ->type_name("MAP.ot");
-  addBuildOptions(app, a.get());
+  addBuildOptions(app, a.get(), false);
   app.footer(
       "Progress goes to stderr (a bar on a terminal, a line every 10 % otherwise), the summary to stdout.\n"
       "Examples:\n"
       "  cndt map sequences/00 --frames 0:100 -o seq00.ot\n"
+      "  cndt map kitti-raw/sequences/00 --cleaning --trajectory refined.txt -o clean.ot\n"
       "  cndt map sequences/07 --pose identity --mode ndt-om --eta 0.3 -o scan.ot\n"
       "  cndt map traversal2/ --update traversal1.ot -o lifelong.ot");
   return [a] { return runMap(*a); };
@@ -274,11 +340,23 @@ CommandRunner setupMap(CLI::App& app) {
 // ---- the pipeline for other commands that build a map as `cndt map` does ----------
 
 void addMapInputOption(CLI::App& app, MapArguments& a) { addInputOption(app, &a); }
-void addMapBuildOptions(CLI::App& app, MapArguments& a) { addBuildOptions(app, &a); }
+void addMapBuildOptions(CLI::App& app, MapArguments& a, bool cleaning_default) {
+  addBuildOptions(app, &a, cleaning_default);
+}
+double effectiveResolution(const MapArguments& a) {
+  const bool given = a.resolution_option && a.resolution_option->count() > 0;
+  return a.cleaning && !given ? 0.2 : a.resolution_m;
+}
+bool refinesPoses(const MapArguments& a) { return (a.cleaning || a.refine_poses) && !a.no_refine_poses; }
+std::unique_ptr<registration::PoseRefiner> makePoseRefiner(const MapArguments& a, const ClusteredNdtOcTree& tree) {
+  if (!refinesPoses(a)) return nullptr;
+  return std::make_unique<registration::PoseRefiner>(registration::ScanMatchSettings::forMap(tree));
+}
 std::unique_ptr<ClusteredNdtOcTree> setUpMapTree(const MapArguments& a) { return setUpTree(a); }
 std::vector<Input> openMapInputs(const MapArguments& a) { return openInputs(a); }
-bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet) {
-  return insertAll(tree, inputs, totals, quiet);
+bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet,
+                     registration::PoseRefiner* refiner) {
+  return insertAll(tree, inputs, totals, quiet, refiner);
 }
 
 }  // namespace cndt::cli

@@ -1,6 +1,7 @@
 #pragma once
-// --gaussian-gate: the keep/remove decision of each point by the final map
-// (cndt::eval::ClassifySettings), shared by `cndt clean` and `cndt eval`.
+// --gaussian-gate and --gate-noise: the keep/remove decision of each point by
+// the final map (cndt::eval::ClassifySettings), shared by `cndt clean` and
+// `cndt eval`. The defaults are ClassifySettings::recommended().
 
 #include "cndt_octomap/eval/PointClassification.h"
 
@@ -17,7 +18,8 @@ class ClassifyOptions {
   eval::ClassifySettings settings(unsigned threads) const;
 
  private:
-  double gate_ = 0.0;
+  double gate_ = eval::ClassifySettings::recommended().max_mahalanobis;
+  double noise_floor_m_ = eval::ClassifySettings::recommended().noise_floor_m;
 };
 
 }  // namespace cndt::cli

@@ -86,7 +86,9 @@ std::string ScoringOptions::describe(const eval::ScoringSettings& s) const {
   text += "; dynamic = classes 252-259, static = the rest. Cell rule: a point is kept when the map keeps it (its "
           "own cell occupied";
   if (s.classify.max_mahalanobis > 0.0)
-    text += " and within " + formatNumber(s.classify.max_mahalanobis) + " sigma of the cell's Gaussian";
+    text += " and within " + formatNumber(s.classify.max_mahalanobis) + " sigma of the cell's Gaussian" +
+            (s.classify.noise_floor_m > 0.0 ? " widened by " + formatNumber(100.0 * s.classify.noise_floor_m) + " cm"
+                                            : std::string());
   text += ")";
   if (s.benchmark_rule)
     text += "; benchmark rule (DynamicMap Benchmark): kept when a point the map keeps lies within " +
