@@ -6,6 +6,7 @@ cndt_add_module(sim
   Ground.cpp
   Lidar.cpp
   ObjectModels.cpp
+  PoseError.cpp
   PresetLifelong.cpp
   PresetParkingLot.cpp
   PresetStreets.cpp

@@ -91,6 +91,22 @@ Eigen::Isometry3d sensorPoseAt(const Scenario& scenario, size_t traversal, doubl
   return T;
 }
 
+std::vector<Eigen::Isometry3d> groundTruthSensorPoses(const Scenario& scenario, size_t traversal) {
+  const size_t scans = scenario.traversals.at(traversal).scans;
+  std::vector<Eigen::Isometry3d> poses;
+  poses.reserve(scans);
+  for (size_t k = 0; k < scans; ++k) poses.push_back(sensorPoseAt(scenario, traversal, scanTime(scenario, k)));
+  return poses;
+}
+
+std::vector<Eigen::Isometry3d> reportedSensorPoses(const Scenario& scenario, size_t traversal) {
+  // A seed of its own per traversal; the scans' noise seeds are
+  // mixSeed(mixSeed(seed, traversal + 1), scan) and never meet it.
+  constexpr uint64_t kPoseErrorSalt = 0x5EED0F9053ull;
+  return reportedSensorPoses(groundTruthSensorPoses(scenario, traversal), scenario.pose_error,
+                             mixSeed(mixSeed(scenario.seed, kPoseErrorSalt), traversal));
+}
+
 void simulateScan(const Scenario& scenario, size_t traversal, size_t scan, SimulatedScan& out) {
   if (traversal >= scenario.traversals.size())
     throw std::out_of_range("scenario has no traversal " + std::to_string(traversal));

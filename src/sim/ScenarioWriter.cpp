@@ -62,6 +62,11 @@ void writeScenarioSummary(const std::string& path, const Scenario& s) {
        << " Hz, range " << s.lidar.min_range_m << "-" << s.lidar.max_range_m << " m, noise "
        << s.lidar.range_noise_sd_m << " m, dropout " << s.lidar.dropout_probability << ", rolling shutter "
        << (s.lidar.rolling_shutter ? "on" : "off") << '\n';
+    // Only when there is one, so that summaries without a pose error stay as
+    // they were.
+    if (s.pose_error.kind != PoseErrorKind::None)
+      os << "pose error: " << describePoseError(s.pose_error)
+         << " (poses.txt reported, poses_groundtruth.txt true)\n";
   });
 }
 
@@ -87,18 +92,33 @@ void writeScenario(const Scenario& scenario, const std::string& out_dir,
     // KITTI stores camera poses: P_k = Tr * T_world_lidar_k * inverse(Tr).
     // Here they are not relative to the first frame but to the scenario's
     // shared world frame, so the traversals of one scenario line up.
-    std::vector<Eigen::Matrix4d> poses;
+    // The scans are in the sensor frame, so a pose error changes poses.txt
+    // and nothing else.
+    const std::vector<Eigen::Isometry3d> reported = reportedSensorPoses(scenario, k);
+    std::vector<Eigen::Matrix4d> poses, true_poses;
     poses.reserve(traversal.scans);
+    true_poses.reserve(traversal.scans);
     SimulatedScan scan;
     for (size_t s = 0; s < traversal.scans; ++s) {
       simulateScan(scenario, k, s, scan);
       const std::string name = io::kittiFrameName(s);
       io::writeKittiBin((dir / "velodyne" / (name + ".bin")).string(), scan.points);
       io::writeKittiLabels((dir / "labels" / (name + ".label")).string(), scan.labels);
-      poses.push_back(io::cameraPoseFromLidarPose(scan.T_world_sensor.matrix(), calib.Tr));
+      poses.push_back(io::cameraPoseFromLidarPose(reported[s].matrix(), calib.Tr));
+      true_poses.push_back(io::cameraPoseFromLidarPose(scan.T_world_sensor.matrix(), calib.Tr));
       if (progress) progress(++done, total);
     }
     io::writeKittiPoses((dir / "poses.txt").string(), poses);
+    const fs::path truth_path = dir / "poses_groundtruth.txt";
+    if (scenario.pose_error.kind != PoseErrorKind::None) {
+      io::writeKittiPoses(truth_path.string(), true_poses);
+    } else {
+      // One left from an earlier run with a pose error would claim these
+      // poses.txt were wrong.
+      std::error_code ec;
+      fs::remove(truth_path, ec);
+      if (ec) throw FileError(truth_path.string(), "cannot remove a stale file: " + ec.message());
+    }
     io::writeKittiCalib((dir / "calib.txt").string(), calib);
     writeTimes((dir / "times.txt").string(), traversal.scans, scenario);
     writeGroundTruth(groundTruth(scenario, k), dir.string());

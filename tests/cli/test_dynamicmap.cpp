@@ -87,6 +87,50 @@ TEST_F(CliDynamicMap, SimulatedSceneReadsBackAsTheSameScans) {
   EXPECT_GT(ma->clusters().count(), 0u);  // the label field reached the map
 }
 
+TEST_F(CliDynamicMap, PoseErrorMovesThePosesAndNotTheScans) {
+  const RunResult k = runCndt({"sim", "--preset", "tiny", "--pose-error", "slam", "-o", dir_->file("kitti-slam"), "-q"});
+  const RunResult d = runCndt({"sim", "--preset", "tiny", "--pose-error", "slam", "--format", "dynamicmap", "-o",
+                               dir_->file("dm-slam"), "-q"});
+  ASSERT_EQ(k.exit_code, 0) << describe(k);
+  ASSERT_EQ(d.exit_code, 0) << describe(d);
+  EXPECT_NE(k.out.find("pose error slam"), std::string::npos) << k.out;
+  // SemanticKITTI: sensor-frame scans unchanged, poses.txt reported, the true
+  // poses beside them.
+  const std::string clean = dir_->file("kitti/sequences/00"), noisy = dir_->file("kitti-slam/sequences/00");
+  EXPECT_FALSE(fs::exists(clean + "/poses_groundtruth.txt"));
+  ASSERT_TRUE(fs::exists(noisy + "/poses_groundtruth.txt"));
+  EXPECT_EQ(readFile(noisy + "/poses_groundtruth.txt"), readFile(clean + "/poses.txt"));
+  EXPECT_NE(readFile(noisy + "/poses.txt"), readFile(clean + "/poses.txt"));
+  EXPECT_EQ(readFile(noisy + "/velodyne/000007.bin"), readFile(clean + "/velodyne/000007.bin"));
+  EXPECT_EQ(readFile(noisy + "/labels/000007.label"), readFile(clean + "/labels/000007.label"));
+  // DynamicMap: points and VIEWPOINT by the reported pose, so the layout
+  // reads back as the SemanticKITTI sequence with its reported poses.
+  const auto dm = io::openScanSource(dir_->file("dm-slam/00"));
+  const auto kitti = io::openScanSource(noisy);
+  ASSERT_EQ(dm->size(), kitti->size());
+  double moved = 0.0;
+  for (size_t i = 0; i < dm->size(); ++i) {
+    const io::Scan a = dm->read(i), b = kitti->read(i);
+    ASSERT_EQ(a.points.size(), b.points.size()) << i;
+    EXPECT_EQ(a.labels, b.labels) << i;
+    EXPECT_LT((a.origin - b.origin).norm(), 1e-4) << i;
+    double worst = 0.0;
+    for (size_t p = 0; p < a.points.size(); ++p)
+      worst = std::max(worst, static_cast<double>((a.points[p] - b.points[p]).norm()));
+    EXPECT_LT(worst, 1e-3) << i;
+    moved = std::max(moved, static_cast<double>((a.origin - dm->read(0).origin).norm()));
+  }
+  EXPECT_GT(moved, 1.0);
+  // The ground truth keeps its labels: as many dynamic points as without the error.
+  const io::PointCloudData gt_clean = io::readPointCloudPcd(dir_->file("dm/00/gt_cloud.pcd"));
+  const io::PointCloudData gt_noisy = io::readPointCloudPcd(dir_->file("dm-slam/00/gt_cloud.pcd"));
+  size_t dyn_clean = 0, dyn_noisy = 0;
+  for (float v : gt_clean.intensity) dyn_clean += v == 1.0f;
+  for (float v : gt_noisy.intensity) dyn_noisy += v == 1.0f;
+  EXPECT_NEAR(static_cast<double>(dyn_noisy), static_cast<double>(dyn_clean), 3.0);  // 50 m boundary, float rounding
+  EXPECT_GT(dyn_noisy, 50u);
+}
+
 TEST_F(CliDynamicMap, CleanOutputScoredByTheBenchmarkRuleMatchesEvalDynamic) {
   const std::string out = dir_->file("dm/00/cndt_output.pcd"), csv = dir_->file("bench.csv");
   const RunResult c = runCndt({"clean", dir_->file("dm/00"), "-o", out, "-q", "--mode", "ndt-om"});

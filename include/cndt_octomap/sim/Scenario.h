@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "cndt_octomap/sim/Lidar.h"
+#include "cndt_octomap/sim/PoseError.h"
 #include "cndt_octomap/sim/Scene.h"
 #include "cndt_octomap/sim/Trajectory.h"
 
@@ -52,6 +53,9 @@ struct Scenario {
   std::vector<Traversal> traversals;
   LidarSettings lidar;
   CameraCalibration calibration = defaultCalibration();
+  /// The error of the poses written out (none: the true ones). Scans are
+  /// always taken from the true poses.
+  PoseErrorSettings pose_error;
 };
 
 std::vector<std::string> scenarioPresets();
@@ -67,6 +71,13 @@ double scanTime(const Scenario& scenario, size_t scan);
 /// T_world_sensor of the LiDAR at time t (s) of `traversal`.
 Eigen::Isometry3d sensorPoseAt(const Scenario& scenario, size_t traversal, double time_s);
 
+/// T_world_sensor of every scan of `traversal`, as the sensor truly was.
+std::vector<Eigen::Isometry3d> groundTruthSensorPoses(const Scenario& scenario, size_t traversal);
+/// The poses a user is given for `traversal`: groundTruthSensorPoses with
+/// scenario.pose_error applied, from a stream of the scenario's seed that
+/// nothing else draws from (the scene and the scans stay the same).
+std::vector<Eigen::Isometry3d> reportedSensorPoses(const Scenario& scenario, size_t traversal);
+
 /// One sweep of `traversal` at scan index `scan`: points in the sensor frame,
 /// labels, and the sensor pose at the scan's time stamp. Deterministic; any
 /// scan can be simulated on its own, in any order.
@@ -76,7 +87,10 @@ void simulateScan(const Scenario& scenario, size_t traversal, size_t scan, Simul
 
 /// Writes out_dir/sequences/NN/{velodyne/*.bin, labels/*.label, poses.txt,
 /// calib.txt, times.txt, objects.csv, boxes.csv} for every traversal, every
-/// file crash-safe (cndt::writeFileAtomically). `progress(done, total)` is
+/// file crash-safe (cndt::writeFileAtomically). poses.txt holds the reported
+/// poses; with a pose error, poses_groundtruth.txt holds the true ones (the
+/// scans, in the sensor frame, are the same either way; objects.csv and
+/// boxes.csv are in the true world frame). `progress(done, total)` is
 /// called after each scan. Throws cndt::FileError.
 void writeScenario(const Scenario& scenario, const std::string& out_dir,
                    const std::function<void(size_t done, size_t total)>& progress = {});
