@@ -54,8 +54,7 @@ void validate(const PoseErrorSettings& s) {
   requireNonNegative(m.heading_sd_deg, "slam heading_sd_deg");
   requireNonNegative(m.tilt_sd_deg, "slam tilt_sd_deg");
   requirePositive(m.correlation_length_m, "slam correlation_length_m");
-  requireFinite(m.scale_error, "slam scale_error");
-  if (m.scale_error <= -1.0) throw std::invalid_argument("pose error: slam scale_error must be > -1");
+  requireNonNegative(m.scale_sd, "slam scale_sd");
   requireNonNegative(m.drift_sd_m, "slam drift_sd_m");
   requirePositive(m.bound_length_m, "slam bound_length_m");
   requireNonNegative(m.jitter_sd_m, "slam jitter_sd_m");
@@ -91,33 +90,37 @@ std::vector<Eigen::Isometry3d> odometryPoses(const std::vector<Eigen::Isometry3d
   return out;
 }
 
-// A loop-closing SLAM's error: rotation errors that are Ornstein-Uhlenbeck
-// processes in the distance driven (they change over correlation_length_m and
-// stay near their sd), a position error that accumulates the motion as the
-// rotated, scaled estimate sees it and is pulled back toward zero over
-// bound_length_m (what loop closures and global constraints do), and white
-// jitter on top.
+// A loop-closing SLAM's error: scale and rotation errors that are
+// Ornstein-Uhlenbeck processes in the distance driven (they change over
+// correlation_length_m and stay near their sd; the scale is wrong from the
+// start, the rotation starts exact), a position error that accumulates the
+// motion as the rotated, scaled estimate sees it and is pulled back toward
+// zero over bound_length_m (what loop closures and global constraints do),
+// and white jitter on top.
 std::vector<Eigen::Isometry3d> slamPoses(const std::vector<Eigen::Isometry3d>& truth, const SlamErrorSettings& m,
                                          double scale, Rng& rng) {
   std::vector<Eigen::Isometry3d> out(truth.size());
   out[0] = truth[0];
   const double tilt_sd = scale * m.tilt_sd_deg * kDegToRad;
   const std::array<double, 3> angle_sd = {tilt_sd, tilt_sd, scale * m.heading_sd_deg * kDegToRad};
+  const double scale_sd = scale * m.scale_sd;
   std::array<double, 3> angles{};  // roll, pitch, yaw errors (rad), world frame about the sensor
+  double scale_error = scale_sd * rng.normal();
   Eigen::Vector3d position_error = Eigen::Vector3d::Zero();
   for (size_t k = 1; k < truth.size(); ++k) {
-    const auto n = normals<12>(rng);
+    const auto n = normals<13>(rng);
     const Eigen::Vector3d step = truth[k].translation() - truth[k - 1].translation();
     const double distance = step.norm();
 
     const double a = std::exp(-distance / m.correlation_length_m);
     const double innovation = std::sqrt(std::max(0.0, 1.0 - a * a));
     for (size_t i = 0; i < 3; ++i) angles[i] = a * angles[i] + angle_sd[i] * innovation * n[i];
+    scale_error = a * scale_error + scale_sd * innovation * n[12];
     const Eigen::Matrix3d R_error = rotationFromAngles(angles[0], angles[1], angles[2]);
 
     const double pull = std::exp(-distance / m.bound_length_m);
-    position_error = pull * position_error + (R_error - Eigen::Matrix3d::Identity()) * step +
-                     scale * m.scale_error * step + scale * m.drift_sd_m * Eigen::Vector3d(n[3], n[4], n[5]);
+    position_error = pull * position_error + (R_error - Eigen::Matrix3d::Identity()) * step + scale_error * step +
+                     scale * m.drift_sd_m * Eigen::Vector3d(n[3], n[4], n[5]);
 
     const double jitter = scale * m.jitter_deg * kDegToRad;
     Eigen::Isometry3d reported = Eigen::Isometry3d::Identity();
@@ -170,8 +173,8 @@ std::string describePoseError(const PoseErrorSettings& s) {
        << o.tilt_random_walk_deg << " deg; scale error " << o.scale_error;
   } else if (s.kind == PoseErrorKind::Slam) {
     const auto& m = s.slam;
-    os << ": heading sd " << m.heading_sd_deg << " deg, tilt sd " << m.tilt_sd_deg << " deg over "
-       << m.correlation_length_m << " m, scale error " << m.scale_error << ", drift " << m.drift_sd_m
+    os << ": scale sd " << m.scale_sd << ", heading sd " << m.heading_sd_deg << " deg, tilt sd " << m.tilt_sd_deg
+       << " deg over " << m.correlation_length_m << " m, drift " << m.drift_sd_m
        << " m per scan, bound " << m.bound_length_m << " m, jitter " << m.jitter_sd_m << " m / " << m.jitter_deg
        << " deg per scan";
   }

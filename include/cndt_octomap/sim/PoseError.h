@@ -10,10 +10,10 @@
 //             noise, a scale error on travelled distance and a heading that
 //             drifts as a random walk plus a bias. The error grows without
 //             bound with the distance driven, as wheel or visual odometry's.
-//   slam      a loop-closing SLAM's poses: a heading error that varies slowly
-//             with distance and stays bounded, whose effect on position is
-//             pulled back toward zero over a bounding length, plus per-scan
-//             jitter. Defaults give about 0.5-2 m of error over 100 m and a
+//   slam      a loop-closing SLAM's poses: scale and heading errors that vary
+//             slowly with distance and stay bounded, whose effect on position
+//             is pulled back toward zero over a bounding length, plus
+//             per-scan jitter. Defaults give about 0.5-2 m of error over 100 m and a
 //             few cm from one scan to the next, as the visual-SLAM poses of a
 //             real KITTI raw drive disagree with LiDAR registration (up to
 //             2.3 m over 60 m).
@@ -52,13 +52,16 @@ struct OdometryErrorSettings {
 };
 
 /// SLAM: a slowly varying, bounded error (Ornstein-Uhlenbeck processes in
-/// the distance driven) plus per-scan jitter.
+/// the distance driven) plus per-scan jitter. Defaults after a real stereo
+/// visual-SLAM run on a KITTI raw drive, checked against LiDAR registration:
+/// a path a few percent too short or long, under 0.1 deg and 3-8 cm of
+/// disagreement between nearby scans, 1-2 m between scans far apart.
 struct SlamErrorSettings {
-  double heading_sd_deg = 0.8;          ///< stationary sd of the slowly varying heading error (deg)
+  double scale_sd = 0.015;              ///< sd of the scale error on travelled distance (fraction), wrong from the start
+  double heading_sd_deg = 0.3;          ///< stationary sd of the slowly varying heading error (deg)
   double tilt_sd_deg = 0.05;            ///< stationary sd of the roll and pitch errors (deg)
-  double correlation_length_m = 50.0;   ///< distance over which the rotation error stays alike (m)
-  double scale_error = 0.005;           ///< travelled distance reported (1 + this) times too long
-  double drift_sd_m = 0.01;             ///< per scan, random walk of position on top of the heading's effect (m)
+  double correlation_length_m = 50.0;   ///< distance over which scale and rotation errors stay alike (m)
+  double drift_sd_m = 0.01;             ///< per scan, random walk of position on top of scale and heading (m)
   double bound_length_m = 100.0;        ///< position error pulled back toward zero over this distance (m)
   double jitter_sd_m = 0.02;            ///< per scan, white position noise along each axis (m)
   double jitter_deg = 0.02;             ///< per scan, white rotation noise about each axis (deg)

@@ -185,8 +185,12 @@ CommandRunner setupSim(CLI::App& app) {
                      " deg per scan comes on top")
       ->check(CLI::Range(0.0, 90.0))
       ->capture_default_str();
+  app.add_option("--slam-scale-error", slam.scale_sd,
+                 "slam: sd of the slowly varying scale error on travelled distance (fraction)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   app.add_option("--slam-heading-error", slam.heading_sd_deg,
-                 "slam: sd of the slowly varying heading error (deg; correlation length " +
+                 "slam: sd of the slowly varying heading error (deg; scale and heading correlation length " +
                      number(slam.correlation_length_m) + " m, position pulled back over " +
                      number(slam.bound_length_m) + " m)")
       ->check(CLI::Range(0.0, 90.0))
