@@ -131,6 +131,30 @@ TEST_F(CliDynamicMap, PoseErrorMovesThePosesAndNotTheScans) {
   EXPECT_GT(dyn_noisy, 50u);
 }
 
+TEST_F(CliDynamicMap, PoseErrorOptionsReachTheModel) {
+  EXPECT_NE(runCndt({"sim", "--help"}).out.find("--pose-error"), std::string::npos);
+  const auto poses = [](const std::string& dir) { return readFile(dir + "/sequences/00/poses.txt"); };
+  const auto truth = [](const std::string& dir) { return readFile(dir + "/sequences/00/poses_groundtruth.txt"); };
+  const std::vector<std::string> base = {"sim", "--preset", "tiny", "--scans", "3", "-q", "--pose-error", "slam"};
+  const auto run = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.push_back("-o");
+    args.push_back(dir_->file(name));
+    const RunResult r = runCndt(args);
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    return dir_->file(name);
+  };
+  const std::string zero = run("pe-zero", {"--pose-error-scale", "0"});
+  EXPECT_EQ(poses(zero), truth(zero));
+  const std::string plain = run("pe-plain", {}), loud = run("pe-loud", {"--slam-jitter", "0.5"});
+  EXPECT_NE(poses(plain), truth(plain));
+  EXPECT_NE(poses(loud), poses(plain));
+  EXPECT_EQ(truth(loud), truth(plain));
+  EXPECT_NE(readFile(plain + "/scenario.txt").find("pose error: slam"), std::string::npos);
+  EXPECT_EQ(runCndt({"sim", "--preset", "tiny", "--pose-error", "gps", "-o", dir_->file("pe-bad")}).exit_code, 2);
+}
+
 TEST_F(CliDynamicMap, CleanOutputScoredByTheBenchmarkRuleMatchesEvalDynamic) {
   const std::string out = dir_->file("dm/00/cndt_output.pcd"), csv = dir_->file("bench.csv");
   const RunResult c = runCndt({"clean", dir_->file("dm/00"), "-o", out, "-q", "--mode", "ndt-om"});
