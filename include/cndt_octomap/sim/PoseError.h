@@ -13,10 +13,10 @@
 //   slam      a loop-closing SLAM's poses: scale and heading errors that vary
 //             slowly with distance and stay bounded, whose effect on position
 //             is pulled back toward zero over a bounding length, plus
-//             per-scan jitter. Defaults give about 0.5-2 m of error over 100 m and a
-//             few cm from one scan to the next, as the visual-SLAM poses of a
-//             real KITTI raw drive disagree with LiDAR registration (up to
-//             2.3 m over 60 m).
+//             per-scan jitter. Defaults give typically 0.3-2 m of error
+//             over 100 m (0.9 m on average) and a few cm from one scan to
+//             the next, as the visual-SLAM poses of a real KITTI raw drive
+//             disagree with LiDAR registration (up to 2.3 m over 60 m).
 //
 // The first pose is always exact (a map starts at the first pose). The error
 // depends on (poses, settings, seed) only, drawn from its own stream so that

@@ -162,7 +162,7 @@ CommandRunner setupSim(CLI::App& app) {
   sim::SlamErrorSettings& slam = a->pose_error_settings.slam;
   app.add_option("--pose-error", a->pose_error,
                  "Error of the poses written out (the scans are always taken from the true poses): none; slam, "
-                 "a loop-closing SLAM's bounded, slowly varying error with per-scan jitter (about 0.5-2 m over "
+                 "a loop-closing SLAM's bounded, slowly varying error with per-scan jitter (typically 0.3-2 m over "
                  "100 m); odometry, integrated noisy relative motions whose error grows with distance (about 1 % "
                  "of it). The first pose is exact. kitti: poses.txt reported, poses_groundtruth.txt true; "
                  "dynamicmap: points and VIEWPOINT by the reported pose")
