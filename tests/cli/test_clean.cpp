@@ -30,8 +30,12 @@ std::vector<Point> pointsOf(const io::PointCloudData& c) {
 TEST(CliClean, KeptPlusRemovedIsTheInputPointForPoint) {
   TempDir dir;
   const std::string out = dir.file("static.pcd"), dyn = dir.file("dynamic.pcd"), ot = dir.file("map.ot");
+  // Two scans of different places, each at the identity: registering one
+  // against the other means nothing, so refinement is off here; the gate is
+  // off so that the decision is the cell's occupancy alone (checked below).
   const RunResult r = runCndt({"clean", kitti07(), kitti00(), "--frames", "0:0", "--pose", "identity", "-o", out,
-                               "--dynamic", dyn, "--save-map", ot, "--threads", "2"});
+                               "--dynamic", dyn, "--save-map", ot, "--threads", "2", "--no-refine-poses",
+                               "--gaussian-gate", "0"});
   ASSERT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(fieldOf(r.out, "kept").find("static.pcd"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("cndt clean:"), std::string::npos) << r.err;  // progress like cndt map
@@ -73,7 +77,7 @@ TEST(CliClean, KeptPlusRemovedIsTheInputPointForPoint) {
   // The same map given with --map classifies the same way, byte for byte.
   const std::string again = dir.file("again.pcd");
   const RunResult m = runCndt({"clean", kitti07(), kitti00(), "--frames", "0:0", "--pose", "identity", "--map", ot,
-                               "-o", again, "-q"});
+                               "-o", again, "-q", "--gaussian-gate", "0"});
   ASSERT_EQ(m.exit_code, 0) << describe(m);
   EXPECT_TRUE(m.out.empty()) << m.out;
   EXPECT_EQ(readFile(again), readFile(out));
@@ -86,6 +90,40 @@ TEST(CliClean, KeptPlusRemovedIsTheInputPointForPoint) {
   const size_t gated_points = io::readPointCloudPcd(gated).points.size();
   EXPECT_LT(gated_points, kept.points.size());
   EXPECT_GT(gated_points, kept.points.size() / 2);
+}
+
+// By default the map is built with the cleaning settings and each scan is
+// registered against it: still every input point comes out, kept or removed,
+// as it came in.
+TEST(CliClean, TheCleaningDefaultsRefineAndKeepEveryPointAsItCameIn) {
+  TempDir dir;
+  const std::string out = dir.file("static.pcd"), dyn = dir.file("dynamic.pcd"), ot = dir.file("map.ot");
+  const std::string drive = dataPath("kitti-raw-0005/sequences/00");
+  const RunResult r = runCndt({"clean", drive, "--frames", "0:2", "-r", "0.6", "-o", out, "--dynamic", dyn,
+                               "--save-map", ot});
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const auto map = readClusteredNdtOcTree(ot);
+  EXPECT_DOUBLE_EQ(map->getSensorModel().prob_miss, NdtSensorModel::cleaning().prob_miss);
+  const io::PointCloudData kept = io::readPointCloudPcd(out), removed = io::readPointCloudPcd(dyn);
+  std::vector<Point> split = pointsOf(kept), input;
+  const auto rest = pointsOf(removed);
+  split.insert(split.end(), rest.begin(), rest.end());
+  const auto source = io::openScanSource(drive);
+  for (size_t i = 0; i <= 2; ++i) {
+    const io::Scan s = source->read(i);
+    for (size_t k = 0; k < s.points.size(); ++k)
+      input.emplace_back(s.points[k].x(), s.points[k].y(), s.points[k].z(), s.labels[k]);
+  }
+  std::sort(split.begin(), split.end());
+  std::sort(input.begin(), input.end());
+  EXPECT_TRUE(split == input) << split.size() << " points written, " << input.size() << " read";
+  EXPECT_GT(kept.points.size(), input.size() / 2);
+  // --map-defaults: cndt map's settings.
+  const RunResult plain =
+      runCndt({"clean", drive, "--frames", "0:0", "--map-defaults", "-o", out, "--save-map", ot, "-q"});
+  ASSERT_EQ(plain.exit_code, 0) << describe(plain);
+  EXPECT_DOUBLE_EQ(readClusteredNdtOcTree(ot)->getResolution(), 0.6);
+  EXPECT_DOUBLE_EQ(readClusteredNdtOcTree(ot)->getSensorModel().prob_miss, NdtSensorModel::kitti().prob_miss);
 }
 
 TEST(CliClean, BadCommandLinesAndInputs) {

@@ -165,9 +165,10 @@ TEST_F(CliDynamicMap, CleanOutputScoredByTheBenchmarkRuleMatchesEvalDynamic) {
   EXPECT_NE(s.out.find("within 5 cm"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find("moving-car 2"), std::string::npos) << s.out;
   const std::string row = readFile(csv);
-  // The same scans scored by `cndt eval dynamic` (benchmark rule, same ground truth).
-  const RunResult e = runCndt({"eval", "dynamic", dir_->file("kitti/sequences/00"), "--variants", "ndt-om", "-q",
-                               "--csv", dir_->file("dyn.csv")});
+  // The same scans scored by `cndt eval dynamic` (benchmark rule, same ground
+  // truth), the map built with clean's settings: 0.2 m, cleaning, refinement.
+  const RunResult e = runCndt({"eval", "dynamic", dir_->file("kitti/sequences/00"), "-r", "0.2", "--variants",
+                               "ndt-om+cleaning", "-q", "--csv", dir_->file("dyn.csv")});
   ASSERT_EQ(e.exit_code, 0) << describe(e);
   const std::string line = readFile(dir_->file("dyn.csv"));
   // The named column of the first data row.
