@@ -21,9 +21,11 @@
 #
 # Settings (environment; see common.sh for CNDT, WORK, RESULTS, JOBS):
 #   REAL      the real sequence (../shared/data/kitti-raw-0005/sequences/00)
-#   PRESETS   simulated presets ("high-dynamic low-dynamic"), seed 1
-#   SIM_POSE_ERROR  pose error of the simulated scans, if the binary has
-#             `cndt sim --pose-error` ("" : exact poses)
+#   PRESETS   simulated presets with exact poses ("high-dynamic low-dynamic"),
+#             seed 1
+#   SLAM_PRESETS  simulated presets whose poses carry SLAM-like error
+#             (`cndt sim --pose-error slam`; "high-dynamic"): the recommended
+#             set, without refinement, and ndt-om
 #
 # Writes $RESULTS/cleaning.csv (one row per dataset, variant and rule) and
 # $RESULTS/cleaning.md.
@@ -31,23 +33,22 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 REAL=${REAL:-$PROJECT_DIR/../shared/data/kitti-raw-0005/sequences/00}
 PRESETS=${PRESETS:-high-dynamic low-dynamic}
-SIM_POSE_ERROR=${SIM_POSE_ERROR:-}
+SLAM_PRESETS=${SLAM_PRESETS-high-dynamic}
 work="$WORK/cleaning"
 mkdir -p "$work"
 
-datasets=("real:$REAL")
-for preset in $PRESETS; do
-  dir="$work/sim-$preset${SIM_POSE_ERROR:+-$SIM_POSE_ERROR}"
+simulate() {  # simulate PRESET POSE_ERROR: prints the sequence folder
+  local dir="$work/sim-$1-$2"
   if [ ! -f "$dir/.complete" ] || [ "$CNDT" -nt "$dir/.complete" ]; then
     rm -rf "$dir"
-    log "cleaning: simulating $preset (seed 1)"
-    extra=()
-    [ -n "$SIM_POSE_ERROR" ] && extra=(--pose-error "$SIM_POSE_ERROR")
-    "$CNDT" sim --preset "$preset" --seed 1 -o "$dir" -q "${extra[@]}" >/dev/null
+    log "cleaning: simulating $1 (seed 1, pose error $2)"
+    "$CNDT" sim --preset "$1" --seed 1 --pose-error "$2" -o "$dir" -q >/dev/null
     touch "$dir/.complete"
   fi
-  datasets+=("$preset${SIM_POSE_ERROR:+ ($SIM_POSE_ERROR poses)}:$dir/sequences/00")
-done
+  echo "$dir/sequences/00"
+}
+datasets=("real:$REAL")
+for preset in $PRESETS; do datasets+=("$preset:$(simulate "$preset" none)"); done
 
 ablation="c-ndt-om+cleaning,ndt-om+cleaning,c-ndt-om+cleaning+no-refine,c-ndt-om+cleaning+p-miss=0.4"
 ablation+=",c-ndt-om+cleaning+clamp-min=-10,c-ndt-om+cleaning+eta=0.1"
@@ -76,6 +77,19 @@ for entry in "${datasets[@]}"; do
     --csv "$work/$tag-06.csv" >/dev/null
   rows "$work/$tag-06.csv" "$name" " (0.6 m)"
 done >>"$csv"
+# The benchmark's own form of the real drive: the camera view within 50 m.
+log "cleaning: real, camera view 50 m"
+"$CNDT" convert "$REAL" -o "$work/cam" --crop-to-mask --scan-max-range 50 -q >/dev/null
+"$CNDT" eval dynamic "$work/cam" -r 0.2 --variants c-ndt-om+cleaning,ndt-om+cleaning "${common[@]}" \
+  --csv "$work/cam.csv" >/dev/null
+rows "$work/cam.csv" "real (camera view 50 m)" "" >>"$csv"
+for preset in $SLAM_PRESETS; do
+  path=$(simulate "$preset" slam)
+  log "cleaning: $preset with SLAM pose error"
+  "$CNDT" eval dynamic "$path" -r 0.2 --variants c-ndt-om+cleaning,c-ndt-om+cleaning+no-refine,ndt-om+cleaning \
+    "${common[@]}" --csv "$work/$preset-slam.csv" >/dev/null
+  rows "$work/$preset-slam.csv" "$preset (slam poses)" ""
+done >>"$csv"
 # The mapping defaults are scored as `cndt map` builds them: occupancy alone.
 for entry in "${datasets[@]}"; do
   name=${entry%%:*}
@@ -83,14 +97,14 @@ for entry in "${datasets[@]}"; do
   tag=$(echo "$name" | tr -c 'a-z0-9\n' '-')
   "$CNDT" eval dynamic "$path" -r 0.6 --variants c-ndt-om --gaussian-gate 0 "${common[@]}" \
     --csv "$work/$tag-defaults.csv" >/dev/null
-  rows "$work/$tag-defaults.csv" "$name" " (0.6 m, mapping defaults, gate off)"
+  rows "$work/$tag-defaults.csv" "$name" " (0.6 m; mapping defaults; gate off)"
 done >>"$csv"
 
 md="$RESULTS/cleaning.md"
 {
   echo "## The cleaning settings and their ablation"
   echo
-  echo "Scored by the DynamicMap Benchmark's definition (every point within 50 m of its scan's sensor, every class, inside the camera-view mask where the sequence has one; dynamic = 252-259). *benchmark*: kept when a kept point lies within 5 cm; *cell*: kept when its own cell keeps it. Resolution 0.2 m unless named. Real: kitti-raw-0005 frames 0-79, full scans, poses as shipped. Simulated: seed 1, 120 scans. In %; residual dynamic cells: occupied cells holding dynamic ground-truth points and no static one."
+  echo "Scored by the DynamicMap Benchmark's definition (every point within 50 m of its scan's sensor, every class, inside the camera-view mask where the sequence has one; dynamic = 252-259). *benchmark*: kept when a kept point lies within 5 cm; *cell*: kept when its own cell keeps it. Resolution 0.2 m unless named. Real: kitti-raw-0005 frames 0-79, full scans, poses as shipped. Simulated: seed 1, 120 scans. In %; residual dynamic cells: occupied cells holding dynamic ground-truth points and no static one. ms/scan: wall time of building the map (pose refinement included) with two runs at a time, one thread each; bench/ measures speed, this only shows the order of magnitude."
   echo
   echo "| dataset | variant | SA | DA | AA | SA cell | DA cell | AA cell | residual dynamic cells | ms/scan (map) |"
   echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"

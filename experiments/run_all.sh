@@ -5,7 +5,8 @@
 #   experiments/run_all.sh
 #
 # Settings (environment): REAL=1 also runs real.sh (kitti-raw-0005; DUFOMAP
-# names a dufomap_run for its DUFOMap rows), SEEDS ("1 2 3"), SCANS (0: preset defaults), JOBS
+# names a dufomap_run for its DUFOMap rows) and cleaning.sh (the cleaning
+# settings and their ablation, real and simulated; about an hour on 2 cores), SEEDS ("1 2 3"), SCANS (0: preset defaults), JOBS
 # (2), WORK (simulated data, removed afterwards unless KEEP_WORK=1),
 # RESULTS, CNDT; see experiments/common.sh. The defaults take about 10-15
 # minutes on 2 cores and need about 8 GB in WORK while they run.
@@ -32,6 +33,7 @@ step parking-lot "$EXPERIMENTS_DIR/parking_lot.sh"
 step ablation "$EXPERIMENTS_DIR/ablation.sh"
 # Real LiDAR (kitti-raw-0005, about 7 minutes more; DUFOMap too when DUFOMAP is set).
 [ -n "${REAL:-}" ] && step real "$EXPERIMENTS_DIR/real.sh"
+[ -n "${REAL:-}" ] && step cleaning "$EXPERIMENTS_DIR/cleaning.sh"
 total=$(($(date +%s) - start))
 
 # ---- the results page --------------------------------------------------------
@@ -82,6 +84,12 @@ page="$RESULTS/RESULTS.md"
     echo "The real-LiDAR section below comes from \`experiments/real.sh\` (run by this script with REAL=1; details in docs/evaluation.md)."
     echo
     cat "$RESULTS/real.md"
+    echo
+  fi
+  if [ -f "$RESULTS/cleaning.md" ]; then
+    echo "The cleaning settings below come from \`experiments/cleaning.sh\` (run by this script with REAL=1; details in docs/cleaning.md)."
+    echo
+    cat "$RESULTS/cleaning.md"
     echo
   fi
   cat <<'MD'
