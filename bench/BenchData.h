@@ -29,5 +29,12 @@ const ScanSet& kittiLabelledScans();
 size_t peakRssBytes();
 /// Current resident set size of this process (bytes).
 size_t currentRssBytes();
+/// Starts a new peak-RSS window: the kernel's high-water mark (VmHWM) is set
+/// back to the current RSS. False where the kernel refuses (not Linux, or
+/// /proc/self/clear_refs not writable); the mark then counts from the start.
+bool resetPeakRss();
+/// The kernel's resident high-water mark since the start or the last
+/// resetPeakRss() (bytes; 0 if /proc/self/status cannot be read).
+size_t peakRssSinceReset();
 
 }  // namespace cndt::bench

@@ -32,3 +32,65 @@ if(TARGET cndt_octomap_view)
   target_link_libraries(bench_view_page PRIVATE cndt_octomap cndt_octomap_view)
   cndt_set_warnings(bench_view_page)
 endif()
+
+# Per-scan CPU/wall time and peak RSS against octomap::OcTree and, with
+# CNDT_BENCH_PEERS=ON, against DUFOMap and Bonxai built from their own
+# sources (scripts/bench-peers.sh). The peers are compiled into this
+# executable only, each adapter at the standard its peer needs.
+option(CNDT_BENCH_PEERS "Build DUFOMap and Bonxai into bench_peers (from CNDT_PEERS_DIR)" OFF)
+set(CNDT_PEERS_DIR "${CMAKE_SOURCE_DIR}/../shared/peers" CACHE PATH
+    "Folder holding the peers' sources (dufomap/, bonxai/) for CNDT_BENCH_PEERS")
+add_executable(bench_peers bench_peers.cpp BenchData.cpp peers/NoPeers.cpp)
+target_link_libraries(bench_peers PRIVATE cndt_octomap cndt_octomap_io TBB::tbb)
+target_compile_definitions(bench_peers PRIVATE CNDT_DATA_DIR="${CNDT_DATA_DIR}")
+cndt_set_warnings(bench_peers)
+
+if(CNDT_BENCH_PEERS)
+  set(_dufomap "${CNDT_PEERS_DIR}/dufomap")
+  find_package(PkgConfig QUIET)
+  find_package(OpenMP QUIET)
+  find_path(CNDT_LZF_INCLUDE liblzf/lzf.h)
+  find_library(CNDT_LZF_LIBRARY lzf)
+  find_library(CNDT_LZ4_LIBRARY lz4)
+  if(NOT EXISTS "${_dufomap}/include/ufo/map/ufomap.hpp")
+    message(STATUS "bench_peers: DUFOMap skipped, no sources at ${_dufomap}")
+  elseif(NOT OpenMP_CXX_FOUND OR NOT CNDT_LZF_INCLUDE OR NOT CNDT_LZF_LIBRARY OR NOT CNDT_LZ4_LIBRARY)
+    message(STATUS "bench_peers: DUFOMap skipped, it needs OpenMP, liblzf-dev and liblz4-dev")
+  else()
+    message(STATUS "bench_peers: DUFOMap from ${_dufomap}")
+    # UFOMap is C++20 and header-only for what the benchmark calls.
+    add_library(bench_peer_dufomap STATIC peers/DufomapPeer.cpp)
+    set_target_properties(bench_peer_dufomap PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON
+                                                        CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+    target_include_directories(bench_peer_dufomap SYSTEM PRIVATE "${_dufomap}/include" "${CNDT_LZF_INCLUDE}")
+    target_compile_definitions(bench_peer_dufomap PRIVATE UFO_PARALLEL=1)
+    target_link_libraries(bench_peer_dufomap PRIVATE OpenMP::OpenMP_CXX TBB::tbb ${CNDT_LZF_LIBRARY}
+                                                     ${CNDT_LZ4_LIBRARY})
+    target_link_libraries(bench_peers PRIVATE bench_peer_dufomap)
+    target_compile_definitions(bench_peers PRIVATE CNDT_HAVE_DUFOMAP)
+  endif()
+
+  set(_bonxai "${CNDT_PEERS_DIR}/bonxai")
+  if(NOT EXISTS "${_bonxai}/bonxai_map/src/probabilistic_map.cpp")
+    message(STATUS "bench_peers: Bonxai skipped, no sources at ${_bonxai}")
+  else()
+    message(STATUS "bench_peers: Bonxai from ${_bonxai}")
+    # Bonxai's map is one source file over its header-only core, built here
+    # from its folder as it is (C++17, Eigen).
+    add_library(bench_peer_bonxai STATIC peers/BonxaiPeer.cpp "${_bonxai}/bonxai_map/src/probabilistic_map.cpp")
+    set_target_properties(bench_peer_bonxai PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_include_directories(bench_peer_bonxai SYSTEM PRIVATE "${_bonxai}/bonxai_core/include"
+                                                                "${_bonxai}/bonxai_map/include")
+    target_link_libraries(bench_peer_bonxai PRIVATE Eigen3::Eigen)
+    target_link_libraries(bench_peers PRIVATE bench_peer_bonxai)
+    target_compile_definitions(bench_peers PRIVATE CNDT_HAVE_BONXAI)
+  endif()
+else()
+  message(STATUS "bench_peers: DUFOMap and Bonxai off (CNDT_BENCH_PEERS=OFF)")
+endif()
+
+# A smoke run on two scans: the benchmark still starts, builds every
+# structure in a child process and prints its table.
+if(CNDT_BUILD_TESTS)
+  add_test(NAME bench_peers_smoke COMMAND bench_peers --quick --scans 2)
+endif()
