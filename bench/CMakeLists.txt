@@ -89,8 +89,11 @@ else()
   message(STATUS "bench_peers: DUFOMap and Bonxai off (CNDT_BENCH_PEERS=OFF)")
 endif()
 
-# A smoke run on two scans: the benchmark still starts, builds every
-# structure in a child process and prints its table.
+# A smoke run on two scans: the benchmark still starts, builds the baseline
+# and both NDT modes in child processes and prints its table; any child that
+# fails fails the run (the slower structures are left out: the suite also
+# runs under ASan).
 if(CNDT_BUILD_TESTS)
-  add_test(NAME bench_peers_smoke COMMAND bench_peers --quick --scans 2)
+  add_test(NAME bench_peers_smoke
+           COMMAND bench_peers --quick --scans 2 --structures OcTree-discretize,ndt-om,c-ndt-om)
 endif()

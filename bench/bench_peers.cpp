@@ -500,6 +500,17 @@ void printTables(const Options& o, const std::map<Config, std::vector<Result>>& 
 }
 
 int runParent(const Options& o) {
+  // A missing or malformed sequence is reported once, before any run.
+  for (Workload w : o.workloads) {
+    try {
+      io::SourceOptions options;
+      if (w == Workload::Kitti) options.pose = io::SourceOptions::Pose::Identity;
+      const io::KittiSequence check(folderOf(w, o.data), options);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_peers: %s\n", e.what());
+      return 1;
+    }
+  }
   std::vector<Config> configs;
   for (Workload w : o.workloads)
     for (double res : w == Workload::Kitti ? o.kitti_res : o.raw_res)
