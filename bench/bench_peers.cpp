@@ -520,6 +520,7 @@ int runParent(const Options& o) {
           if (s == Structure::OcTree && res < 0.2 - 1e-9 && !o.plain_octree_fine) continue;
           configs.push_back({w, res, t, s});
         }
+  if (configs.empty()) usageError("nothing to run for these options");
   if (!kHaveDufomap || !kHaveBonxai)
     std::fprintf(stderr,
                  "bench_peers: built without %s%s%s (configure with -DCNDT_BENCH_PEERS=ON and the peers' "
