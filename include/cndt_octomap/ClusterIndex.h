@@ -31,12 +31,10 @@ class ClusterIndex {
     uint16_t instance = 0;     ///< instance id (instance-aware clustering), else 0
     bool live = false;         ///< id in use
     std::vector<octomap::OcTreeKey> members;  ///< roots only: member cells
-    // The membership-weighted evidence of the last scan that touched the
-    // cluster (recomputed every scan, not saved):
+    // What the last scan that touched the cluster saw of it (recomputed
+    // every scan, not saved):
     uint64_t last_scan = 0;         ///< scanCount() of that scan
-    float observed_hits = 0.0f;     ///< O: sum of delta_j o_j over observed members
     float observed_passes = 0.0f;   ///< E: sum of delta_j e_j over observed members
-    float shared_log_odds = 0.0f;   ///< sum of delta_j S_j: the object's shared evidence
   };
 
   /// A new cluster (no members yet); returns its id (>= 1).
@@ -75,7 +73,6 @@ class ClusterIndex {
   /// Number of live root clusters.
   size_t count() const { return live_roots_; }
   /// One past the largest id in use (ids above are free).
-  uint32_t idCapacity() const { return next_id_; }
   /// f(id, cluster) for every live root cluster, in no particular order.
   template <typename F>
   void forEachRoot(F&& f) {

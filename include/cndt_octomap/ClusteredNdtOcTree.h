@@ -277,11 +277,6 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
                            const octomap::OcTreeKey& key);
   void deleteChildren(ClusteredNdtOcTreeNode* node);
-  void insertNdtScan(const octomap::Pointcloud& points, const uint32_t* labels,
-                     const octomap::point3d& origin, double maxrange);
-  void insertOctoMapLabelledScan(const octomap::Pointcloud& points,
-                                 const std::vector<uint32_t>& labels,
-                                 const octomap::point3d& origin, double maxrange);
 
   UpdateMode mode_ = UpdateMode::ClusteredNdtOm;
   NdtSensorModel sensor_model_;

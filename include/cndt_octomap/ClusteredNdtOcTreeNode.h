@@ -79,9 +79,6 @@ class ClusteredNdtOcTreeNode : public octomap::OcTreeNode {
   /// e: recent scans whose rays passed through its Gaussian without a hit.
   float getPassCount() const { return cell_ ? payload()->passes : 0.0f; }
 
-  /// Bytes of one payload.
-  static constexpr size_t payloadBytes() { return sizeof(NdtCell); }
-
  private:
   uint32_t cell_ = 0;  // NdtCellPool handle; 0: no payload
 };

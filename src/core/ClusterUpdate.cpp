@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "TreeInternals.h"
+#include "UpdateTuning.h"
 #include "cndt_octomap/Membership.h"
 
 namespace cndt {
@@ -22,7 +23,9 @@ ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) con
 }
 
 size_t ClusterUpdate::updatePartCount() const {
-  return tree_.threads_ <= 1 || update_.updates_.size() < 4096 ? 1 : 8 * tree_.threads_;
+  return tree_.threads_ <= 1 || update_.updates_.size() < tuning::kSerialUpdates
+             ? 1
+             : tuning::kPartsPerThread * tree_.threads_;
 }
 
 template <typename Keep>
@@ -163,9 +166,7 @@ void ClusterUpdate::shareEvidence() {
   for (const Touched& t : touched_) {
     ClusterIndex::Cluster& c = clusters.cluster(t.root);
     c.last_scan = scan;
-    c.observed_hits = static_cast<float>(t.O);
     c.observed_passes = static_cast<float>(t.E);
-    c.shared_log_odds = static_cast<float>(t.sigma);
     if (!t.any_shared) continue;
     ++update_.stats_.clusters_touched;
     for (const octomap::OcTreeKey& key : c.members) {
@@ -176,7 +177,6 @@ void ClusterUpdate::shareEvidence() {
       u.key = key;
       u.morton = mortonCode(key);
       u.node = node;
-      u.via_cluster_only = true;
       u.own_weight = static_cast<float>(settings_.w_own);
       u.shared_log_odds =
           static_cast<float>(settings_.w_cluster * node->payload()->membership * t.sigma);

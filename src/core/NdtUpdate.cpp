@@ -11,6 +11,7 @@
 #include "ClusterUpdate.h"
 #include "RadixSort.h"
 #include "TreeInternals.h"
+#include "UpdateTuning.h"
 #include "cndt_octomap/NdtMoments.h"
 #include "cndt_octomap/RayTraversal.h"
 
@@ -18,6 +19,10 @@ namespace cndt {
 namespace {
 
 constexpr double kFixedScale = 16777216.0;  // 2^24: log-odds to fixed point
+// The sensor noise grows with the distance t of x_ML from the sensor:
+// s = sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m.
+constexpr double kNoiseGrowth_m = 0.5;
+constexpr double kNoiseGrowthRange_m = 30.0;
 
 inline int64_t toFixed(double v) { return std::llround(v * kFixedScale); }
 inline double fromFixed(int64_t v) { return static_cast<double>(v) / kFixedScale; }
@@ -39,7 +44,7 @@ PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean
   const Eigen::Vector3d x = origin + t * dir;
   const Eigen::Vector3d dx = x - mean;
   const double h = std::exp(-0.5 * dx.dot(inv * dx));       // likelihood of x_ML
-  const double s = model.sensor_noise_m + 0.5 * t / 30.0;    // range-dependent noise
+  const double s = model.sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m;
   const double to_end = length - t;                          // |x_ML - z|
   const double e = std::exp(-to_end * to_end / (2.0 * s * s));  // x_ML explained by the hit itself
   const double p = std::max(model.min_pass_probability, 0.5 - model.eta * h * (1.0 - e));
@@ -79,9 +84,10 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
                                                      : 16);
   if (model.judge_new_cells_by_scan_gaussian) {
     scan_gaussians.resize(grid.cells.size());
-    const size_t blocks = (grid.cells.size() + 1023) / 1024;
+    constexpr size_t kBlock = tuning::kScanGaussiansPerTask;
+    const size_t blocks = (grid.cells.size() + kBlock - 1) / kBlock;
     parallelFor(blocks, 1, [&](size_t b) {
-      for (size_t i = b * 1024; i < std::min(grid.cells.size(), (b + 1) * 1024); ++i) {
+      for (size_t i = b * kBlock; i < std::min(grid.cells.size(), (b + 1) * kBlock); ++i) {
         const LocalNdtCell& c = grid.cells[i];
         ScanGaussian& g = scan_gaussians[i];
         g.valid = false;
@@ -195,7 +201,7 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
     }
   };
   std::vector<RayScratch*> used;
-  if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
+  if (tree_.threads_ <= 1 || grid.cells.size() < tuning::kSerialRayCells) {
     RayScratch& local = internals.serial_rays;
     reset(local);
     castRange(0, grid.cells.size(), local);
@@ -203,7 +209,7 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   } else {
     for (RayScratch& s : internals.thread_rays) reset(s);
     internals.arena(tree_.threads_).execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), 64),
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), tuning::kRayCellsPerTask),
                         [&](const tbb::blocked_range<size_t>& r) {
                           castRange(r.begin(), r.end(), internals.thread_rays.local());
                         });
@@ -236,7 +242,7 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   // of the longest list. Each part merges the lists' records of its range
   // with its local cells (the hits); concatenated in order, the parts are
   // sorted.
-  const size_t parts = tree_.threads_ <= 1 ? 1 : 8 * tree_.threads_;
+  const size_t parts = tree_.threads_ <= 1 ? 1 : tuning::kPartsPerThread * tree_.threads_;
   std::vector<uint64_t> m_begin(parts + 1, ~0ull);
   m_begin[0] = 0;
   const std::vector<RayEvidence>* longest = nullptr;
@@ -470,7 +476,7 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
   }
   // Splitting for the parallel walk: ranges small enough become tasks; the
   // nodes above them are finished afterwards, bottom-up (`top`, post-order).
-  if (split && (static_cast<size_t>(end - begin) <= split_size || depth + 4 >= tree_depth)) {
+  if (split && (static_cast<size_t>(end - begin) <= split_size || depth + tuning::kWalkTaskLevels >= tree_depth)) {
     split->push_back({node, depth, just_created, begin, end});
     return;
   }
@@ -482,7 +488,7 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
     // short ones.
     auto sameChild = [&](const CellUpdate& u) { return ((u.morton >> shift) & 7u) == child; };
     CellUpdate* next;
-    if (end - it > 64) {
+    if (end - it > tuning::kLinearChildScan) {
       next = std::partition_point(it + 1, end, sameChild);
     } else {
       next = it + 1;
@@ -531,14 +537,15 @@ void NdtUpdate::applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& gri
   CellUpdate* begin = list.data();
   CellUpdate* end = begin + list.size();
   std::vector<ApplyResult> results(1);
-  if (tree_.threads_ <= 1 || list.size() < 4096) {
+  if (tree_.threads_ <= 1 || list.size() < tuning::kSerialUpdates) {
     applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0]);
   } else {
     // Disjoint subtrees in parallel; a subtree's nodes are touched by its
     // task only, and what reaches beyond them waits in its ApplyResult.
     std::vector<ApplyTask> tasks;
     std::vector<ClusteredNdtOcTreeNode*> top;
-    const size_t split_size = std::max<size_t>(512, list.size() / (16 * tree_.threads_));
+    const size_t split_size = std::max<size_t>(tuning::kMinUpdatesPerWalkTask,
+                                               list.size() / (tuning::kWalkTasksPerThread * tree_.threads_));
     applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0], &tasks,
                 split_size, &top);
     results.resize(tasks.size() + 1);

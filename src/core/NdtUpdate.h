@@ -86,7 +86,6 @@ struct CellUpdate {
   uint64_t morton = 0;
   ClusteredNdtOcTreeNode* node = nullptr;  ///< the payload cell before this scan, if any
   octomap::OcTreeKey key;
-  bool via_cluster_only = false;   ///< not observed: updated through its cluster
   // Set by the cluster step for members (the counts feed the membership
   // test before the update is applied):
   bool counts_given = false;
