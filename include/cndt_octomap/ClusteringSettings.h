@@ -56,6 +56,12 @@ struct ClusteringSettings {
   bool eject_new_occupant = true;
 
   bool isClusterable(uint16_t class_id) const;
+  /// Whether a cell of class `cls` and instance `inst` belongs to the same
+  /// object as a cluster (or cell) of `other_cls` and `other_inst`: the same
+  /// class, and with instance_aware the same instance too.
+  bool sameObject(uint16_t cls, uint16_t inst, uint16_t other_cls, uint16_t other_inst) const {
+    return cls == other_cls && (!instance_aware || inst == other_inst);
+  }
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const;
 };

@@ -51,16 +51,14 @@ size_t ClusterUpdate::touchedIndex(uint32_t root) {
 bool ClusterUpdate::matchesCluster(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const {
   if (local.labels.empty()) return false;
   const uint32_t label = local.labels.front().first;  // this scan's majority
-  if (labelClass(label) != c.label) return false;
-  return !settings_.instance_aware || labelInstance(label) == c.instance;
+  return settings_.sameObject(labelClass(label), labelInstance(label), c.label, c.instance);
 }
 
 double ClusterUpdate::matchingHitLogOdds(const LocalNdtCell& local,
                                          const ClusterIndex::Cluster& c) const {
   uint32_t points = 0;
   for (const auto& [label, n] : local.labels)
-    if (labelClass(label) == c.label && (!settings_.instance_aware || labelInstance(label) == c.instance))
-      points += n;
+    if (settings_.sameObject(labelClass(label), labelInstance(label), c.label, c.instance)) points += n;
   return points * logit(tree_.sensor_model_.prob_hit);
 }
 
@@ -245,9 +243,10 @@ void ClusterUpdate::growClusters() {
   };
   auto eligible = [&](const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) {
     if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
-    const NdtCell* c = node->payload();
-    if (c->labels.majorityClass() != cls) return false;
-    return !settings_.instance_aware || c->labels.majorityInstance() == inst;
+    const LabelHistogram& labels = node->payload()->labels;
+    const uint16_t own_cls = labels.majorityClass();
+    if (own_cls != cls) return false;  // the instance is looked up only when it can matter
+    return settings_.sameObject(own_cls, settings_.instance_aware ? labels.majorityInstance() : 0, cls, inst);
   };
   const size_t n = updates.size();
   const size_t part_count = updatePartCount();
@@ -294,7 +293,7 @@ void ClusterUpdate::growClusters() {
       } else {
         root = clusters.find(cell.cluster);
         const ClusterIndex::Cluster& c = clusters.cluster(root);
-        if (c.label != seed.cls || (settings_.instance_aware && c.instance != seed.inst)) continue;
+        if (!settings_.sameObject(seed.cls, seed.inst, c.label, c.instance)) continue;
       }
       for (uint32_t k = seed.first_neighbour; k < seed.first_neighbour + seed.neighbours; ++k) {
         const Neighbour& nb = part.neighbours[k];
@@ -303,7 +302,7 @@ void ClusterUpdate::growClusters() {
           const uint32_t r2 = clusters.find(oc.cluster);
           if (r2 == root) continue;
           const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
-          if (c2.label != seed.cls || (settings_.instance_aware && c2.instance != seed.inst)) continue;
+          if (!settings_.sameObject(seed.cls, seed.inst, c2.label, c2.instance)) continue;
           root = clusters.unite(root, r2);
           grown.push_back(root);
         } else {

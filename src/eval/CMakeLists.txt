@@ -12,6 +12,7 @@ cndt_add_module(eval
   DynamicMapExport.cpp
   Experiments.cpp
   Lifelong.cpp
+  LifelongTotals.cpp
   MapVariant.cpp
   PointAccuracy.cpp
   PointClassification.cpp

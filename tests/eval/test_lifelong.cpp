@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "EvalTestSupport.h"
+#include "cndt_octomap/eval/Experiments.h"
 #include "cndt_octomap/eval/Lifelong.h"
 
 namespace cndt::test {
@@ -174,6 +175,54 @@ TEST(Lifelong, BadSettingsThrow) {
   s = {};
   s.min_rays_seen = 0;
   EXPECT_THROW(eval::LifelongEvaluation(map, secondTraversal(), s), std::invalid_argument);
+}
+
+// The totals both reports print: an object that was gone before its place
+// was seen counts as mapped, not as seen or removed, and adds no "scans to
+// remove" (it would pull the median towards 0).
+TEST(LifelongTotals, RemovedOnlyCountsObjectsWhosePlaceWasSeen) {
+  eval::LifelongRun run;
+  eval::DepartedObject seen_removed;
+  seen_removed.initial_cells = 10;
+  seen_removed.first_seen_scan = 2;
+  seen_removed.removed_scan = 5;
+  seen_removed.residual = {10, 10, 8, 3, 1, 0, 0};
+  eval::DepartedObject removed_unseen;
+  removed_unseen.initial_cells = 4;
+  removed_unseen.removed_scan = 1;
+  removed_unseen.residual = {4, 0, 0, 0, 0, 0, 0};
+  eval::DepartedObject seen_kept;
+  seen_kept.initial_cells = 6;
+  seen_kept.first_seen_scan = 0;
+  seen_kept.residual = {6, 5, 5, 5, 5, 5, 2};
+  eval::DepartedObject never_mapped;
+  never_mapped.first_seen_scan = 0;
+  never_mapped.removed_scan = 0;
+  run.departed = {seen_removed, removed_unseen, seen_kept, never_mapped};
+  eval::StayingObject staying;
+  staying.initial_cells = 7;
+  run.staying = {staying, eval::StayingObject{}};
+  eval::LifelongScan a, b;
+  a.false_removed_cells = 3;
+  b.false_removed_cells = 1;
+  run.curve = {a, b};
+  eval::ArrivedObject arrived;
+  arrived.cells = 9;
+  run.arrived = {arrived};
+
+  const eval::LifelongTotals t = eval::lifelongTotals(run);
+  EXPECT_EQ(t.departed_mapped, 3u);
+  EXPECT_EQ(t.departed_seen, 2u);
+  EXPECT_EQ(t.departed_removed, 1u);
+  ASSERT_EQ(t.scans_to_remove.size(), 1u);
+  EXPECT_EQ(t.scans_to_remove[0], 4.0);  // scans 2 to 5, both counted
+  EXPECT_EQ(t.residual_initial, 20u);
+  EXPECT_EQ(t.residual_final, 2u);
+  EXPECT_EQ(t.staying_objects, 1u);
+  EXPECT_EQ(t.staying_cells, 7u);
+  EXPECT_EQ(t.false_removed_final, 1u);
+  EXPECT_EQ(t.false_removed_max, 3u);
+  EXPECT_EQ(t.arrived_cells, 9u);
 }
 
 }  // namespace

@@ -120,6 +120,26 @@ struct LifelongRun {
   double seconds = 0.0;
 };
 
+/// The totals of one lifelong run that the reports print: the per-run rows
+/// and the per-variant summary are both made from these.
+struct LifelongTotals {
+  size_t departed_mapped = 0;   ///< departed objects with a cell before the update
+  size_t departed_seen = 0;     ///< of those, whose former place was seen
+  size_t departed_removed = 0;  ///< of the seen ones, removed by the end
+  /// scansToRemove() of each removed one (removed only counts once its place
+  /// was seen: an object gone before it was looked at says nothing of how
+  /// fast the map forgets).
+  std::vector<double> scans_to_remove;
+  size_t residual_initial = 0;  ///< cells of the mapped departed objects before the update
+  size_t residual_final = 0;    ///< of those, left after the last scan
+  size_t staying_objects = 0;   ///< staying objects with a cell before the update
+  size_t staying_cells = 0;
+  size_t false_removed_final = 0;  ///< staying cells not occupied after the last scan
+  size_t false_removed_max = 0;    ///< the most after any scan
+  size_t arrived_cells = 0;
+};
+LifelongTotals lifelongTotals(const LifelongRun& run);
+
 /// Builds the variant's map of `before`, then updates it scan by scan with
 /// `after`, measuring after each scan against the ground truth of `after`
 /// (objects.csv and boxes.csv in its folder, as `cndt sim` writes them; both

@@ -460,33 +460,15 @@ int runLifelong(const LifelongArguments& a) {
     const auto& r = results[i];
     const auto& v = variants[i % variants.size()];
     const std::string input = csvField(a.datasets[i / variants.size()]);
-    size_t mapped = 0, seen = 0, removed = 0, residual0 = 0, residual1 = 0;
-    std::vector<double> to_remove;
-    for (const auto& d : r.departed) {
-      if (d.initial_cells == 0) continue;
-      ++mapped;
-      seen += d.first_seen_scan >= 0;
-      residual0 += d.initial_cells;
-      residual1 += d.finalResidual();
-      if (d.removed_scan >= 0) {
-        ++removed;
-        to_remove.push_back(static_cast<double>(d.scansToRemove()));
-      }
-    }
-    size_t staying_cells = 0, false_max = 0, staying_objects = 0;
-    for (const auto& st : r.staying) {
-      staying_cells += st.initial_cells;
-      staying_objects += st.initial_cells > 0;
-    }
-    for (const auto& c : r.curve) false_max = std::max(false_max, c.false_removed_cells);
-    size_t arrived_cells = 0;
-    for (const auto& ar : r.arrived) arrived_cells += ar.cells;
-    const auto tr = eval::spreadOf(to_remove);
-    rows << input << ',' << variantColumns(v) << ',' << r.scans_before << ',' << r.scans_after << ',' << mapped << ','
-         << seen << ',' << removed << ',' << (tr.n ? num(tr.median) : "") << ',' << (tr.n ? num(tr.max) : "") << ','
-         << residual0 << ',' << residual1 << ',' << staying_objects << ',' << staying_cells << ','
-         << (r.curve.empty() ? 0 : r.curve.back().false_removed_cells) << ',' << false_max << ','
-         << r.damaged_staying << ',' << r.arrived.size() << ',' << arrived_cells << ',' << num(r.seconds) << '\n';
+    const eval::LifelongTotals t = eval::lifelongTotals(r);
+    const auto tr = eval::spreadOf(t.scans_to_remove);
+    rows << input << ',' << variantColumns(v) << ',' << r.scans_before << ',' << r.scans_after << ','
+         << t.departed_mapped << ',' << t.departed_seen << ',' << t.departed_removed << ','
+         << (tr.n ? num(tr.median) : "") << ',' << (tr.n ? num(tr.max) : "") << ',' << t.residual_initial << ','
+         << t.residual_final << ',' << t.staying_objects << ',' << t.staying_cells << ',' << t.false_removed_final
+         << ',' << t.false_removed_max << ',' << r.damaged_staying << ',' << r.arrived.size() << ','
+         << t.arrived_cells << ',' << num(r.seconds) << '\n';
+    const size_t residual0 = t.residual_initial;
     for (const auto& c : r.curve)
       curve << input << ',' << csvField(v.name) << ',' << c.scan << ',' << c.residual_cells << ','
             << num(residual0 ? static_cast<double>(c.residual_cells) / static_cast<double>(residual0) : 0.0) << ','
@@ -527,34 +509,27 @@ int runLifelong(const LifelongArguments& a) {
     std::map<long, std::vector<double>> remaining;  // scans since seen -> fractions left
     for (size_t in = 0; in < pairs.size(); ++in) {
       const auto& r = results[in * variants.size() + v];
-      size_t res = 0, st_cells = 0, arr = 0, fmax = 0;
+      const eval::LifelongTotals t = eval::lifelongTotals(r);
+      departed += t.departed_mapped;
+      seen += t.departed_seen;
+      removed += t.departed_removed;
+      residual0 += t.residual_initial;
+      residual1 += t.residual_final;
+      to_remove.insert(to_remove.end(), t.scans_to_remove.begin(), t.scans_to_remove.end());
       for (const auto& d : r.departed) {
-        if (d.initial_cells == 0) continue;
-        ++departed;
-        res += d.finalResidual();
-        residual0 += d.initial_cells;
-        if (d.first_seen_scan < 0) continue;
-        ++seen;
-        if (d.removed_scan >= 0) {
-          ++removed;
-          to_remove.push_back(static_cast<double>(d.scansToRemove()));
-        }
+        if (d.initial_cells == 0 || d.first_seen_scan < 0) continue;
         for (long k = -1; d.first_seen_scan + k < static_cast<long>(d.residual.size()); ++k) {
           const long at = d.first_seen_scan + k;
           const double left = at < 0 ? 1.0 : static_cast<double>(d.residual[static_cast<size_t>(at)]);
           remaining[k].push_back(at < 0 ? 100.0 : 100.0 * left / static_cast<double>(d.initial_cells));
         }
       }
-      residual1 += res;
-      for (const auto& st : r.staying) st_cells += st.initial_cells;
-      for (const auto& ar : r.arrived) arr += ar.cells;
-      for (const auto& c : r.curve) fmax = std::max(fmax, c.false_removed_cells);
-      residual_end.push_back(static_cast<double>(res));
-      false_end.push_back(static_cast<double>(r.curve.empty() ? 0 : r.curve.back().false_removed_cells));
-      false_max.push_back(static_cast<double>(fmax));
-      staying.push_back(static_cast<double>(st_cells));
+      residual_end.push_back(static_cast<double>(t.residual_final));
+      false_end.push_back(static_cast<double>(t.false_removed_final));
+      false_max.push_back(static_cast<double>(t.false_removed_max));
+      staying.push_back(static_cast<double>(t.staying_cells));
       damaged.push_back(static_cast<double>(r.damaged_staying));
-      arrived.push_back(static_cast<double>(arr));
+      arrived.push_back(static_cast<double>(t.arrived_cells));
     }
     const auto tr = eval::spreadOf(to_remove), re = eval::spreadOf(residual_end), fe = eval::spreadOf(false_end),
                fm = eval::spreadOf(false_max);
