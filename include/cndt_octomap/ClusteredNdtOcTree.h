@@ -46,12 +46,12 @@ struct ScanUpdateStats {
   size_t updated_cells = 0;      ///< map cells whose log-odds changed
   size_t clusters_touched = 0;   ///< clusters that shared evidence in this scan
   size_t cluster_cells_updated = 0;  ///< members updated through their cluster
-  // Wall time of each step (s).
-  double seconds_local_grid = 0.0;  ///< 1. scan-local NDT grid
-  double seconds_rays = 0.0;        ///< 2-3. ray casting and evidence
-  double seconds_gather = 0.0;      ///< one update per touched cell, Morton order
+  // Wall time of each step of the update (s), numbered as in docs/design.md.
+  double seconds_local_grid = 0.0;  ///< 1. the scan's local NDT grid
+  double seconds_rays = 0.0;        ///< 2. ray casting and free evidence
+  double seconds_gather = 0.0;      ///< 3. one update per touched cell, Morton order
   double seconds_clusters = 0.0;    ///< 4 and 6. memberships, sharing, ghosts, growth
-  double seconds_apply = 0.0;       ///< 5. the tree walk
+  double seconds_apply = 0.0;       ///< 5. the write to the tree
   double seconds_total = 0.0;
 };
 

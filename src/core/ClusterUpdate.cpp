@@ -69,13 +69,17 @@ void ClusterUpdate::leaveCluster(NdtCell& cell, const octomap::OcTreeKey& key, u
   changed_roots_.push_back(root);
 }
 
-void ClusterUpdate::shareEvidence() {
+void ClusterUpdate::updateMemberships() {
+  collectMembers();
+  updateDeltas();
+}
+
+void ClusterUpdate::collectMembers() {
   ClusterIndex& clusters = tree_.clusters_;
   std::vector<CellUpdate>& updates = update_.updates_;
-  const double gamma = settings_.evidence_decay;
-  std::vector<MemberScratch> members;
+  std::vector<MemberScratch>& members = members_;
 
-  // Observed members: rule 3, evidence counts, the S_i they share.
+  // Members the scan touched: rule 3, evidence counts, the S_i they share.
   const std::vector<uint32_t> observed_members = selectUpdates([&](size_t i) {
     const NdtCell* cell = updates[i].node ? updates[i].node->payload() : nullptr;
     return cell && cell->cluster != 0;
@@ -97,26 +101,9 @@ void ClusterUpdate::shareEvidence() {
         continue;
       }
     }
-    MemberScratch m;
+    MemberScratch m = memberOf(u, *cell, c);
     m.update = i;
     m.touched = touchedIndex(root);
-    m.delta = cell->membership;
-    if (settings_.share_decisive_only)
-      m.S = (hit ? matchingHitLogOdds(grid_.cells[u.local_cell], c) : 0.0) + u.decisive_log_odds;
-    else
-      m.S = u.ownLogOdds();
-    if (hit) {
-      m.observed = true;
-      m.o = gamma * cell->hits + 1.0;
-      m.e = gamma * cell->passes;
-    } else if (u.decisive_rays > 0) {
-      m.observed = true;
-      m.o = gamma * cell->hits;
-      m.e = gamma * cell->passes + 1.0;
-    } else {
-      m.o = cell->hits;
-      m.e = cell->passes;
-    }
     u.counts_given = true;
     u.new_hits = static_cast<float>(m.o);
     u.new_passes = static_cast<float>(m.e);
@@ -127,10 +114,41 @@ void ClusterUpdate::shareEvidence() {
     }
     members.push_back(m);
   }
+}
 
+ClusterUpdate::MemberScratch ClusterUpdate::memberOf(const CellUpdate& u, const NdtCell& cell,
+                                                     const ClusterIndex::Cluster& c) const {
+  const double gamma = settings_.evidence_decay;
+  const bool hit = u.local_cell >= 0;
+  MemberScratch m;
+  m.delta = cell.membership;
+  // Rule 1: with share_decisive_only, S_i holds the hits of the cluster's
+  // object and the decisive passes only.
+  if (settings_.share_decisive_only)
+    m.S = (hit ? matchingHitLogOdds(grid_.cells[u.local_cell], c) : 0.0) + u.decisive_log_odds;
+  else
+    m.S = u.ownLogOdds();
+  // Recent evidence counts: a hit, or a decisive pass without a hit.
+  if (hit) {
+    m.observed = true;
+    m.o = gamma * cell.hits + 1.0;
+    m.e = gamma * cell.passes;
+  } else if (u.decisive_rays > 0) {
+    m.observed = true;
+    m.o = gamma * cell.hits;
+    m.e = gamma * cell.passes + 1.0;
+  } else {
+    m.o = cell.hits;
+    m.e = cell.passes;
+  }
+  return m;
+}
+
+void ClusterUpdate::updateDeltas() {
+  std::vector<CellUpdate>& updates = update_.updates_;
   // Memberships against the cluster's other observed cells; below the
   // threshold a cell leaves (and shares nothing).
-  for (MemberScratch& m : members) {
+  for (MemberScratch& m : members_) {
     if (!m.observed) continue;
     const Touched& t = touched_[m.touched];
     const double O = std::max(0.0, t.O - m.delta * m.o);
@@ -144,6 +162,12 @@ void ClusterUpdate::shareEvidence() {
       m.touched = SIZE_MAX;
     }
   }
+}
+
+void ClusterUpdate::shareEvidence() {
+  ClusterIndex& clusters = tree_.clusters_;
+  std::vector<CellUpdate>& updates = update_.updates_;
+  const std::vector<MemberScratch>& members = members_;
   for (const MemberScratch& m : members) {
     if (m.touched == SIZE_MAX || m.S == 0.0) continue;
     touched_[m.touched].sigma += m.delta * m.S;
@@ -219,105 +243,17 @@ void ClusterUpdate::clearVacatedClusters() {
   }
 }
 
+// What growth reads does not change while it runs (occupancy, labels, hits
+// of this scan), only cluster ids do: the cells that may grow and their
+// eligible neighbours are found on the tree's threads (findGrowthSeeds),
+// and the union-find work on them runs serially in Morton order.
 void ClusterUpdate::growClusters() {
-  ClusterIndex& clusters = tree_.clusters_;
-  const std::vector<CellUpdate>& updates = update_.updates_;
-  // What growth reads does not change while it runs (occupancy, labels,
-  // hits of this scan), only cluster ids do: the cells that may grow and
-  // their eligible neighbours are found on the tree's threads, and the
-  // union-find work on them runs serially in Morton order.
-  struct Neighbour {
-    octomap::OcTreeKey key;
-    ClusteredNdtOcTreeNode* node;
-    bool hit;  // hit in this scan
-  };
-  struct Seed {
-    ClusteredNdtOcTreeNode* node;
-    octomap::OcTreeKey key;
-    uint16_t cls, inst;
-    uint32_t first_neighbour, neighbours;
-  };
-  struct Part {
-    std::vector<Seed> seeds;
-    std::vector<Neighbour> neighbours;
-  };
-  auto eligible = [&](const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) {
-    if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
-    const LabelHistogram& labels = node->payload()->labels;
-    const uint16_t own_cls = labels.majorityClass();
-    if (own_cls != cls) return false;  // the instance is looked up only when it can matter
-    return settings_.sameObject(own_cls, settings_.instance_aware ? labels.majorityInstance() : 0, cls, inst);
-  };
-  const size_t n = updates.size();
-  const size_t part_count = updatePartCount();
-  std::vector<Part> parts(part_count);
-  update_.parallelFor(part_count, 1, [&](size_t p) {
-    Part& part = parts[p];
-    for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
-      const CellUpdate& u = updates[i];
-      if (u.local_cell < 0) continue;
-      ClusteredNdtOcTreeNode* node = cellAt(u.key);
-      if (!node || !tree_.isNodeOccupied(node)) continue;
-      const NdtCell& cell = *node->payload();
-      const uint16_t cls = cell.labels.majorityClass();
-      if (!settings_.isClusterable(cls)) continue;
-      const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
-      Seed seed{node, u.key, cls, inst, static_cast<uint32_t>(part.neighbours.size()), 0};
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            if (dx == 0 && dy == 0 && dz == 0) continue;
-            const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
-                                        static_cast<octomap::key_type>(u.key[1] + dy),
-                                        static_cast<octomap::key_type>(u.key[2] + dz));
-            ClusteredNdtOcTreeNode* other = cellAt(nk);
-            if (!eligible(other, cls, inst)) continue;
-            const CellUpdate* hit = update_.findUpdate(nk);
-            part.neighbours.push_back({nk, other, hit && hit->local_cell >= 0});
-            ++seed.neighbours;
-          }
-      part.seeds.push_back(seed);
-    }
-  });
-
+  const std::vector<GrowthPart> parts = findGrowthSeeds();
   std::vector<uint32_t> grown;
-  for (const Part& part : parts) {
-    for (const Seed& seed : part.seeds) {
-      NdtCell& cell = *seed.node->payload();
-      uint32_t root;
-      if (cell.cluster == 0) {
-        root = clusters.create(seed.cls, seed.inst);
-        clusters.addMember(root, seed.key);
-        cell.cluster = root;
-        cell.membership = 1.0f;
-      } else {
-        root = clusters.find(cell.cluster);
-        const ClusterIndex::Cluster& c = clusters.cluster(root);
-        if (!settings_.sameObject(seed.cls, seed.inst, c.label, c.instance)) continue;
-      }
-      for (uint32_t k = seed.first_neighbour; k < seed.first_neighbour + seed.neighbours; ++k) {
-        const Neighbour& nb = part.neighbours[k];
-        NdtCell& oc = *nb.node->payload();
-        if (oc.cluster != 0) {
-          const uint32_t r2 = clusters.find(oc.cluster);
-          if (r2 == root) continue;
-          const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
-          if (!settings_.sameObject(seed.cls, seed.inst, c2.label, c2.instance)) continue;
-          root = clusters.unite(root, r2);
-          grown.push_back(root);
-        } else {
-          // An unclustered neighbour joins only on fresh evidence of its
-          // own: a hit in this scan (cells that left by membership stay out
-          // until they are hit again).
-          if (!nb.hit) continue;
-          clusters.addMember(root, nb.key);
-          oc.cluster = root;
-          oc.membership = 1.0f;
-        }
-      }
-    }
-  }
+  for (const GrowthPart& part : parts)
+    for (const GrowthSeed& seed : part.seeds) growFrom(seed, part, grown);
   // Canonical ids: every cell names its root.
+  ClusterIndex& clusters = tree_.clusters_;
   for (uint32_t& id : grown) id = clusters.find(id);
   std::sort(grown.begin(), grown.end());
   grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
@@ -328,9 +264,84 @@ void ClusterUpdate::growClusters() {
   clusters.canonicalize();
 }
 
-void ClusterUpdate::afterApply() {
-  clearVacatedClusters();
-  growClusters();
+bool ClusterUpdate::canGrowInto(const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) const {
+  if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
+  const LabelHistogram& labels = node->payload()->labels;
+  const uint16_t own_cls = labels.majorityClass();
+  if (own_cls != cls) return false;  // the instance is looked up only when it can matter
+  return settings_.sameObject(own_cls, settings_.instance_aware ? labels.majorityInstance() : 0, cls, inst);
+}
+
+std::vector<ClusterUpdate::GrowthPart> ClusterUpdate::findGrowthSeeds() {
+  const std::vector<CellUpdate>& updates = update_.updates_;
+  const size_t n = updates.size();
+  const size_t part_count = updatePartCount();
+  std::vector<GrowthPart> parts(part_count);
+  update_.parallelFor(part_count, 1, [&](size_t p) {
+    GrowthPart& part = parts[p];
+    for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
+      const CellUpdate& u = updates[i];
+      if (u.local_cell < 0) continue;
+      ClusteredNdtOcTreeNode* node = cellAt(u.key);
+      if (!node || !tree_.isNodeOccupied(node)) continue;
+      const NdtCell& cell = *node->payload();
+      const uint16_t cls = cell.labels.majorityClass();
+      if (!settings_.isClusterable(cls)) continue;
+      const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
+      GrowthSeed seed{node, u.key, cls, inst, static_cast<uint32_t>(part.neighbours.size()), 0};
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            if (dx == 0 && dy == 0 && dz == 0) continue;
+            const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
+                                        static_cast<octomap::key_type>(u.key[1] + dy),
+                                        static_cast<octomap::key_type>(u.key[2] + dz));
+            ClusteredNdtOcTreeNode* other = cellAt(nk);
+            if (!canGrowInto(other, cls, inst)) continue;
+            const CellUpdate* hit = update_.findUpdate(nk);
+            part.neighbours.push_back({nk, other, hit && hit->local_cell >= 0});
+            ++seed.neighbours;
+          }
+      part.seeds.push_back(seed);
+    }
+  });
+  return parts;
+}
+
+void ClusterUpdate::growFrom(const GrowthSeed& seed, const GrowthPart& part, std::vector<uint32_t>& grown) {
+  ClusterIndex& clusters = tree_.clusters_;
+  NdtCell& cell = *seed.node->payload();
+  uint32_t root;
+  if (cell.cluster == 0) {
+    root = clusters.create(seed.cls, seed.inst);
+    clusters.addMember(root, seed.key);
+    cell.cluster = root;
+    cell.membership = 1.0f;
+  } else {
+    root = clusters.find(cell.cluster);
+    const ClusterIndex::Cluster& c = clusters.cluster(root);
+    if (!settings_.sameObject(seed.cls, seed.inst, c.label, c.instance)) return;
+  }
+  for (uint32_t k = seed.first_neighbour; k < seed.first_neighbour + seed.neighbours; ++k) {
+    const GrowthNeighbour& nb = part.neighbours[k];
+    NdtCell& oc = *nb.node->payload();
+    if (oc.cluster != 0) {
+      const uint32_t r2 = clusters.find(oc.cluster);
+      if (r2 == root) continue;
+      const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
+      if (!settings_.sameObject(seed.cls, seed.inst, c2.label, c2.instance)) continue;
+      root = clusters.unite(root, r2);
+      grown.push_back(root);
+    } else {
+      // An unclustered neighbour joins only on fresh evidence of its own: a
+      // hit in this scan (cells that left by membership stay out until they
+      // are hit again).
+      if (!nb.hit) continue;
+      clusters.addMember(root, nb.key);
+      oc.cluster = root;
+      oc.membership = 1.0f;
+    }
+  }
 }
 
 }  // namespace cndt

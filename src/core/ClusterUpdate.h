@@ -1,12 +1,12 @@
 #pragma once
-// The C-NDT-OM part of a scan's update (DESIGN.md s.4-5), around NDT-OM's
+// The C-NDT-OM part of a scan's update (steps 4 and 6), around NDT-OM's
 // per-cell evidence. For a cell i in cluster c with membership delta_i,
 // L_i its own evidence of this scan and S_i the part that speaks for the
 // object as a whole,
 //   Delta l_i = w_own L_i + w_cluster delta_i sum_{j in c, j != i} delta_j S_j,
 // applied to every member of c, observed in this scan or not.
 //
-// Before the cells are updated (shareEvidence):
+// Step 4, before the write to the tree (updateMemberships, shareEvidence):
 //   rule 3  a hit of another class, or any hit on a ghost, takes the cell out;
 //   counts  o, e of observed members are updated (hit / decisive pass);
 //   delta   recomputed against the cluster's other observed members (O, E);
@@ -14,7 +14,7 @@
 //   rule 1  S_i holds only decisive evidence: hits of the cluster's class and
 //           passes through the cell's Gaussian with h > p_th;
 //   share   every member gets its share, unobserved ones as extra updates.
-// After (afterApply):
+// Step 6, after the write (clearVacatedClusters, growClusters):
 //   rule 2  ghosts are cleared once their cluster has no occupied member;
 //   growth  occupied cells hit in this scan join 26-neighbours of the same
 //           class (and instance, if instance-aware) into clusters;
@@ -31,8 +31,18 @@ namespace cndt {
 class ClusterUpdate {
  public:
   ClusterUpdate(NdtUpdate& update, const LocalNdtGrid& grid);
+  /// Step 4a, before the write: rule 3, the evidence counts o, e of the
+  /// members the scan touched, their memberships delta (leaving below the
+  /// threshold) and the S_i each one shares.
+  void updateMemberships();
+  /// Step 4b: every member's share w_cluster delta_i sum_{j != i} delta_j S_j,
+  /// the unobserved ones as extra updates.
   void shareEvidence();
-  void afterApply();
+  /// Step 6a, after the write: rule 2, ghosts of clusters without an
+  /// occupied member are cleared.
+  void clearVacatedClusters();
+  /// Step 6b: region growing from the occupied cells hit in this scan.
+  void growClusters();
 
  private:
   struct Touched {
@@ -49,6 +59,21 @@ class ClusterUpdate {
     bool observed = false;
     double delta = 0.0;
   };
+  struct GrowthNeighbour {
+    octomap::OcTreeKey key;
+    ClusteredNdtOcTreeNode* node;
+    bool hit;  // hit in this scan
+  };
+  struct GrowthSeed {
+    ClusteredNdtOcTreeNode* node;
+    octomap::OcTreeKey key;
+    uint16_t cls, inst;
+    uint32_t first_neighbour, neighbours;
+  };
+  struct GrowthPart {
+    std::vector<GrowthSeed> seeds;
+    std::vector<GrowthNeighbour> neighbours;
+  };
 
   /// How many parts a parallel scan over updates_ splits it into (part p:
   /// indices [p n / parts, (p + 1) n / parts)).
@@ -62,14 +87,19 @@ class ClusterUpdate {
   bool matchesCluster(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const;
   double matchingHitLogOdds(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const;
   void leaveCluster(NdtCell& cell, const octomap::OcTreeKey& key, uint32_t root);
-  void clearVacatedClusters();
-  void growClusters();
+  void collectMembers();
+  MemberScratch memberOf(const CellUpdate& u, const NdtCell& cell, const ClusterIndex::Cluster& c) const;
+  void updateDeltas();
+  bool canGrowInto(const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) const;
+  std::vector<GrowthPart> findGrowthSeeds();
+  void growFrom(const GrowthSeed& seed, const GrowthPart& part, std::vector<uint32_t>& grown);
   ClusteredNdtOcTreeNode* cellAt(const octomap::OcTreeKey& key) const;
 
   NdtUpdate& update_;
   ClusteredNdtOcTree& tree_;
   const LocalNdtGrid& grid_;
   const ClusteringSettings& settings_;
+  std::vector<MemberScratch> members_;  // members the scan touched (step 4)
   std::vector<Touched> touched_;
   std::unordered_map<uint32_t, size_t> touched_of_root_;
   std::vector<uint32_t> changed_roots_;  // clusters that lost members this scan

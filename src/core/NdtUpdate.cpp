@@ -5,11 +5,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "ClusterUpdate.h"
 #include "RadixSort.h"
+#include "StageTimer.h"
 #include "TreeInternals.h"
 #include "UpdateTuning.h"
 #include "cndt_octomap/NdtMoments.h"
@@ -167,7 +167,7 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   // Each thread's table becomes a list of records in Morton order, sorted
   // on that thread: its blocks are sorted by the Morton code of the block
   // (a voxel's code is its block's, shifted, with the child index below),
-  // then read out child by child. The lists are merged in gatherUpdates.
+  // then read out child by child. The lists are merged in collectCellEvidence.
   auto collect = [](RayScratch& s) {
     s.block_order.clear();
     s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
@@ -226,7 +226,7 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
 
 // ---- gather: one update per touched cell, Morton order ------------------------------
 
-void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
+void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
   const double logit_hit = logit(model.prob_hit);
   const double logit_miss = logit(model.prob_miss);
@@ -515,7 +515,7 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
   if (!pruneChildren(node, r)) node->updateOccupancyChildren();
 }
 
-void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
+void NdtUpdate::writeToTree(const LocalNdtGrid& grid, Clamp clamp) {
   applyList(updates_, grid, clamp);
   // Cluster members updated through their cluster alone: a second walk.
   // Their leaves hold payloads, so the first walk pruned none of their
@@ -591,53 +591,67 @@ void NdtUpdate::parallelFor(size_t n, size_t grain, const std::function<void(siz
 
 void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
                     const octomap::point3d& origin, double maxrange) {
-  using Clock = std::chrono::steady_clock;
-  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  const auto start = Clock::now();
+  {
+    detail::StageTimer total(stats_.seconds_total);
+    runSteps(points, labels, origin, maxrange);
+  }
+  tree_.last_stats_ = stats_;
+}
+
+// The steps of an NDT-OM / C-NDT-OM scan, in the order they run. Region
+// growing (6) comes after the write to the tree (5), where the paper grows
+// regions first: a cell the scan hits for the first time gets its payload
+// (Gaussian, labels, evidence counts) and its occupancy only in step 5, so
+// growing before it could join only cells of earlier scans, and a new
+// object would wait a scan to form. Memberships and sharing (4) run on the
+// clusters the earlier scans built.
+void NdtUpdate::runSteps(const octomap::Pointcloud& points, const uint32_t* labels,
+                         const octomap::point3d& origin, double maxrange) {
+  LocalNdtGrid& grid = tree_.internals_->grid;
+  {
+    detail::StageTimer t(stats_.seconds_local_grid);
+    buildScanGrid(points, labels, origin, maxrange, grid);  // 1. the scan's local NDT grid
+  }
+  {
+    detail::StageTimer t(stats_.seconds_rays);
+    castRays(grid, origin);  // 2. one ray per local cell, free evidence on its way
+  }
+  {
+    detail::StageTimer t(stats_.seconds_gather);
+    collectCellEvidence(grid);  // 3. one update per touched cell, in Morton order
+  }
+  ++tree_.scan_count_;
+  const bool objects = clusteringActive(tree_);
+  ClusterUpdate clusters(*this, grid);
+  if (objects) {
+    detail::StageTimer t(stats_.seconds_clusters);
+    clusters.updateMemberships();  // 4a. rule 3, evidence counts, memberships delta
+    clusters.shareEvidence();      // 4b. every member's share of its object's evidence
+  }
+  {
+    detail::StageTimer t(stats_.seconds_apply);
+    writeToTree(grid, Clamp::Ndt);  // 5. log-odds, Gaussians, labels, free cells cleared
+  }
+  if (objects) {
+    detail::StageTimer t(stats_.seconds_clusters);
+    clusters.clearVacatedClusters();  // 6a. rule 2: ghosts of objects that left
+    clusters.growClusters();          // 6b. region growing, canonical ids
+  }
+}
+
+void NdtUpdate::buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                              const octomap::point3d& origin, double maxrange, LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
   LocalGridLimits limits;
   limits.min_range_m = model.min_range_m;
   limits.max_range_m = maxrange > 0.0 ? maxrange : model.max_range_m;
-  // 1. scan-local NDT grid
-  auto t = Clock::now();
-  LocalNdtGrid& grid = tree_.internals_->grid;
   buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits,
                     [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); },
                     tree_.internals_->grid_workspace, grid);
-  stats_.seconds_local_grid = since(t);
   stats_.points_in = points.size();
   stats_.points_used = grid.points_used;
   stats_.points_skipped = grid.points_skipped;
   stats_.local_cells = grid.cells.size();
-  // 2-3. one ray per local cell, evidence per traversed cell
-  t = Clock::now();
-  castRays(grid, origin);
-  stats_.seconds_rays = since(t);
-  t = Clock::now();
-  gatherUpdates(grid);
-  stats_.seconds_gather = since(t);
-  ++tree_.scan_count_;
-  if (clusteringActive(tree_)) {
-    ClusterUpdate clusters(*this, grid);
-    // 4. memberships and the evidence each object shares (eq. Delta l_i)
-    t = Clock::now();
-    clusters.shareEvidence();
-    stats_.seconds_clusters = since(t);
-    // 5. apply
-    t = Clock::now();
-    applyUpdates(grid, Clamp::Ndt);
-    stats_.seconds_apply = since(t);
-    // 6. ghosts of vacated objects, region growing, canonical cluster ids
-    t = Clock::now();
-    clusters.afterApply();
-    stats_.seconds_clusters += since(t);
-  } else {
-    t = Clock::now();
-    applyUpdates(grid, Clamp::Ndt);
-    stats_.seconds_apply = since(t);
-  }
-  stats_.seconds_total = since(start);
-  tree_.last_stats_ = stats_;
 }
 
 bool NdtUpdate::clusteringActive(const ClusteredNdtOcTree& tree) {
@@ -683,7 +697,7 @@ void NdtUpdate::runOctoMapLabelled(const octomap::Pointcloud& points, const uint
   stats_.points_used = grid.points_used;
   stats_.points_skipped = grid.points_skipped;
   stats_.local_cells = grid.cells.size();
-  applyUpdates(grid, Clamp::OctoMap);
+  writeToTree(grid, Clamp::OctoMap);
   tree_.last_stats_ = stats_;
   ++tree_.scan_count_;
 }

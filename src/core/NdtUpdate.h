@@ -1,13 +1,14 @@
 #pragma once
 // The per-scan update of a ClusteredNdtOcTree in the NDT modes, one short
-// pipeline (DESIGN.md s.4):
-//   1. local NDT grid of the scan          (buildLocalNdtGrid)
-//   2. one ray per local cell, weight n    (castRays: exact 3D DDA)
-//   3. evidence per traversed cell         (passEvidence: x_ML, h, e, p)
-//   4. cluster sharing and memberships     (ClusterUpdate, c-ndt-om only)
-//   5. apply to the tree in Morton order   (applyRecurs: log-odds, Gaussians,
-//                                           labels, evidence counts, step 5)
-//   6. ghosts, region growing              (ClusterUpdate, c-ndt-om only)
+// pipeline (NdtUpdate::runSteps; docs/design.md has the equations):
+//   1. the scan's local NDT grid            (buildScanGrid)
+//   2. one ray per local cell, weight n     (castRays: exact 3D DDA, passEvidence:
+//                                            x_ML, h, e, p on each traversed cell)
+//   3. one update per touched cell          (collectCellEvidence, Morton order)
+//   4. memberships and shared evidence      (ClusterUpdate, c-ndt-om only)
+//   5. the write to the tree                (writeToTree: log-odds, Gaussians,
+//                                            labels, evidence counts, free cells cleared)
+//   6. ghosts and region growing            (ClusterUpdate, c-ndt-om only)
 
 // OcTreeKey.h needs these first.
 #include <cstddef>
@@ -16,10 +17,6 @@
 #include <vector>
 
 #include <octomap/OcTreeKey.h>
-
-#include <cstdint>
-#include <functional>
-#include <vector>
 
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "FlatKeyMap.h"
@@ -132,8 +129,12 @@ class NdtUpdate {
   enum class Clamp { Ndt, OctoMap };
 
   friend class ClusterUpdate;
+  void runSteps(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
+                double maxrange);
+  void buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
+                     double maxrange, LocalNdtGrid& grid);
   void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
-  void gatherUpdates(const LocalNdtGrid& grid);
+  void collectCellEvidence(const LocalNdtGrid& grid);
   struct ApplyResult;
   struct ApplyTask {
     ClusteredNdtOcTreeNode* node;
@@ -143,7 +144,7 @@ class NdtUpdate {
     CellUpdate* end;
   };
   /// Applies updates_, then the cluster step's via-cluster updates.
-  void applyUpdates(const LocalNdtGrid& grid, Clamp clamp);
+  void writeToTree(const LocalNdtGrid& grid, Clamp clamp);
   void applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& grid, Clamp clamp);
   void applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
                    CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid, Clamp clamp,
