@@ -1,4 +1,4 @@
-// Choosing the free-side clamp by measurement (DESIGN.md s.4): on simulated
+// Choosing the free-side clamp by measurement: on simulated
 // dense traffic (high-dynamic preset) with exact ground truth, for each
 // clamp and NDT mode:
 //   arrival   share of the points of moving objects in each scan that land in

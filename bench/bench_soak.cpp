@@ -1,4 +1,4 @@
-// Long runs on simulated data (DESIGN.md s.9, issue 9's soak test):
+// Long runs on simulated data:
 //   growth  a long street (default 1000 scans, never revisited): per-scan
 //           time early vs late must not grow with the map;
 //   soak    the lifelong route driven over and over (default 5000 scans):

@@ -3,7 +3,7 @@
 # (simulated `lifelong`) and the density (simulated `high-dynamic`) with
 # each membership test (Beta-binomial, the paper's Pearson p-value, the
 # reference code's chi-square density) and with each of the three update
-# rules of DESIGN.md section 4 switched off in turn.
+# rules of docs/design.md switched off in turn.
 #
 #   experiments/ablation.sh    simulated scenes, one per seed
 set -euo pipefail

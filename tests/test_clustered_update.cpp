@@ -1,4 +1,4 @@
-// The paper's claims in miniature (DESIGN.md s.4-5), on scenes built here:
+// The paper's claims in miniature, on scenes built here:
 // ground, a wall, box-shaped cars of a few hundred cells at 0.3 m, and an
 // HDL-64E-like sensor driving past on lanes.
 //   - a vacated car is removed within 5 scans, its occluded part included;

@@ -1,6 +1,6 @@
 // A writer killed mid-way (fork, then SIGKILL at a random moment) never
 // leaves a broken map: the file is the old map or the complete new one, and
-// it loads (DESIGN.md s.8).
+// it loads.
 
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -1,5 +1,5 @@
 // The same scans give byte-identical maps for any thread count and on every
-// run (DESIGN.md s.8): cross-cell sums are integers, merges are ordered.
+// run: cross-cell sums are integers, merges are ordered.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Membership tests of DESIGN.md s.5 against hand-computed values.
+// Membership tests against hand-computed values.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// NDT-OM, DESIGN.md s.4, step by step: moments, the maximum-likelihood
+// NDT-OM step by step: moments, the maximum-likelihood
 // point on a ray, exact traversal, the pass evidence and the free-cell rule.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Copies, pruning and expansion: the OctoMap pitfalls of DESIGN.md s.3.
+// Copies, pruning and expansion: the OctoMap pitfalls the tree avoids.
 // (Run under AddressSanitizer in CI: a sliced child or a shared payload
 // shows up there as a bad access or a double free.)
 

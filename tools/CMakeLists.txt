@@ -1,4 +1,4 @@
-# The cndt command (issue 4): one executable, git-style subcommands. Each
+# The cndt command: one executable, git-style subcommands. Each
 # subcommand is one file in cndt/commands/ that registers itself
 # (cndt/Command.h); options shared between subcommands live in cndt/options/.
 if("io" IN_LIST CNDT_SKIP_MODULES)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The localization experiment (issue 7, the paper's third experiment): do
+# The localization experiment (the paper's third): do
 # maps built with C-NDT-OM localize a vehicle as well as NDT-OM's?
 #
 # For every seed: simulate the `lifelong` preset (traversals 00 and 01 of one

@@ -1,6 +1,6 @@
 #pragma once
 // ClusteredNdtOcTree: a drop-in replacement for octomap::OcTree that runs
-// OctoMap's own update, NDT-OM, or C-NDT-OM (DESIGN.md s.3-5).
+// OctoMap's own update, NDT-OM, or C-NDT-OM (docs/design.md).
 //
 // Code written against OcTree keeps working: iterators, search, castRay,
 // updateNode, insertPointCloud, isNodeOccupied, write/read, readBinary,

@@ -1,6 +1,6 @@
 #pragma once
-// Settings of the C-NDT-OM clustering and cluster-aware update (DESIGN.md
-// s.4-5). Saved in the .ot file so a reloaded map continues exactly.
+// Settings of the C-NDT-OM clustering and cluster-aware update
+// (docs/design.md). Saved in the .ot file so a reloaded map continues exactly.
 
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Membership delta of a cell in its cluster (DESIGN.md s.5): how well the
+// Membership delta of a cell in its cluster: how well the
 // cell's recent hit/pass counts (o, e) agree with those of the cluster's
 // other cells observed in the same scan (O, E), all delta-weighted.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the NDT-OM sensor model (DESIGN.md s.4), shared by the
+// Parameters of the NDT-OM sensor model, shared by the
 // `ndt-om` and `c-ndt-om` modes, and the range limits of the points, which
 // insertPointCloud applies in every mode. The `octomap` mode keeps OctoMap's
 // own parameters (setProbHit, setClampingThresMin, ...) on the tree itself.

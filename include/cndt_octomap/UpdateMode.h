@@ -1,5 +1,5 @@
 #pragma once
-// The three update models one ClusteredNdtOcTree can run (DESIGN.md s.4).
+// The three update models one ClusteredNdtOcTree can run.
 
 #include <cstdint>
 #include <string>

@@ -443,7 +443,7 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
     }
     mergeHit(*cell, grid.cells[u.local_cell]);
   }
-  // Recent evidence counts (DESIGN.md s.5): a hit, or a decisive pass
+  // Recent evidence counts: a hit, or a decisive pass
   // without a hit. Members got theirs from the cluster step already.
   if (cell && u.counts_given) {
     cell->hits = u.new_hits;

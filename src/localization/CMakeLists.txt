@@ -1,4 +1,4 @@
-# NDT-MCL localization on the maps (issue 7) and its score, the absolute
+# NDT-MCL localization on the maps and its score, the absolute
 # trajectory error. Reads a ClusteredNdtOcTree by const reference and never
 # writes to it; TBB (for the per-particle work) stays private.
 cndt_add_module(localization

@@ -1,4 +1,4 @@
-// Bad input (DESIGN.md s.8, issue 4): every case exits non-zero with a
+// Bad input: every case exits non-zero with a
 // message that names the file and the problem, and leaves an existing
 // output exactly as it was. NaN/Inf points are the one warning, not error.
 

@@ -17,7 +17,7 @@ RunResult mapFrames(const std::string& frames, const std::string& out, std::vect
 }
 
 // A map continued from its file is the map built in one go: the file holds
-// everything the update needs (DESIGN.md s.3), and the input file is left
+// everything the update needs, and the input file is left
 // exactly as it was.
 TEST(CliUpdate, ContinuingASavedMapEqualsMappingInOneGo) {
   TempDir dir;
