@@ -62,7 +62,158 @@ NdtUpdate::NdtUpdate(ClusteredNdtOcTree& tree) : tree_(tree), updates_(tree.inte
 
 using BlockMap = detail::ScanBlockMap<TraversalEntry>;
 
-// ---- step 2-3: rays --------------------------------------------------------------
+// ---- step 2: rays ---------------------------------------------------------------
+
+namespace {
+
+// Casts the rays of a range of local cells into one thread's table. Each
+// voxel is classified once per thread, on its first visit: no Gaussian
+// (misses are counted as points), or a payload cell / scan Gaussian with its
+// own pass record. Later visits cost one lookup.
+struct RayCaster {
+  const NdtSensorModel& model;
+  const LocalNdtGrid& grid;
+  const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
+  const std::vector<ScanGaussian>& scan_gaussians;
+  const detail::FlatKeyMap<uint32_t>& scan_gaussian_of;
+  Eigen::Vector3d origin;
+  octomap::OcTreeKey origin_key;
+  double resolution;
+
+  void cast(size_t begin, size_t end, RayScratch& local) const {
+    for (size_t i = begin; i < end; ++i) {
+      const LocalNdtCell& c = grid.cells[i];
+      const Eigen::Vector3d dir_full = c.mean - origin;
+      const double length = dir_full.norm();
+      if (!(length > 1e-9)) continue;
+      const Eigen::Vector3d dir = dir_full / length;
+      local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, resolution,
+                                         [&](const octomap::OcTreeKey& key) { visit(key, c, dir, length, local); });
+    }
+  }
+
+  TraversalEntry& entryOf(const octomap::OcTreeKey& key, RayScratch& local) const {
+    const uint64_t block_key = BlockMap::blockKey(key);
+    if (block_key != local.last_block_key || !local.last_block) {
+      local.last_block = &local.map.block(block_key);
+      local.last_block_key = block_key;
+    }
+    TraversalEntry& entry = local.last_block->entries[BlockMap::childOf(key)];
+    if (entry.pass == TraversalEntry::kUnvisited) {
+      const uint64_t packed = detail::packKey(key);
+      entry.pass = TraversalEntry::kNoGaussian;
+      auto* const* node = index.find(packed);
+      const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
+      if (node || scan_g) {
+        entry.pass = static_cast<int32_t>(local.passes.size());
+        local.passes.push_back({node ? *node : nullptr, scan_g ? static_cast<int32_t>(*scan_g) : 0});
+      }
+    }
+    return entry;
+  }
+
+  void visit(const octomap::OcTreeKey& key, const LocalNdtCell& c, const Eigen::Vector3d& dir, double length,
+             RayScratch& local) const {
+    TraversalEntry* entry = &entryOf(key, local);
+    if (entry->pass < 0) {
+      entry->miss_points += c.count;
+      return;
+    }
+    PassRecord& rec = local.passes[static_cast<size_t>(entry->pass)];
+    const NdtCell* cell = rec.node ? rec.node->payload() : nullptr;
+    const double n = c.count;
+    PassResult pass;
+    if (cell && cell->gaussian_valid)
+      pass = passEvidence(model, cell->moments.meanVector(), unpackSymmetric(cell->inverse_covariance), origin,
+                          dir, length, n);
+    else if (rec.scan_gaussian > 0)
+      pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
+                          scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
+    else {
+      entry->miss_points += c.count;  // a payload cell without a valid Gaussian
+      return;
+    }
+    if (!pass.counted) return;
+    if (pass.decisive) {
+      rec.decisive_fx += toFixed(pass.log_odds);
+      ++rec.decisive_rays;
+    } else {
+      rec.pass_fx += toFixed(pass.log_odds);
+    }
+  }
+};
+
+void resetRayScratch(RayScratch& s) {
+  s.map.newScan();
+  s.passes.clear();
+  s.traversed = 0;
+  s.last_block = nullptr;
+}
+
+// A thread's table becomes a list of records in Morton order, sorted on
+// that thread: its blocks are sorted by the Morton code of the block (a
+// voxel's code is its block's, shifted, with the child index below), then
+// read out child by child. The lists are merged in collectCellEvidence.
+void sortRayEvidence(RayScratch& s) {
+  s.block_order.clear();
+  s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
+    s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
+  });
+  detail::radixSortByKey(s.block_order, s.block_order_scratch,
+                         [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
+  s.evidence.clear();
+  detail::reserveWithHeadroom(s.evidence, 3 * s.block_order.size());
+  for (const RayScratch::BlockRef& ref : s.block_order) {
+    const octomap::OcTreeKey base = detail::unpackKey(ref.block->tagged & BlockMap::kKeyMask);
+    for (unsigned child = 0; child < 8; ++child) {
+      const TraversalEntry& e = ref.block->entries[child];
+      if (e.pass == TraversalEntry::kUnvisited) continue;
+      const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
+                                   static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
+                                   static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
+      RayEvidence r;
+      r.packed_key = detail::packKey(key);
+      r.morton = (ref.morton << 3) | child;
+      r.miss_points = e.miss_points;
+      if (e.pass >= 0) {
+        const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
+        r.node = p.node;
+        r.pass_fx = p.pass_fx;
+        r.decisive_fx = p.decisive_fx;
+        r.decisive_rays = p.decisive_rays;
+      }
+      s.evidence.push_back(r);
+    }
+  }
+}
+
+}  // namespace
+
+// The scan's own Gaussians, for cells the map has no Gaussian of yet (a ray
+// through a cell with one uses the map's): one slot per local cell, the
+// inverses computed on the tree's threads.
+void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of) {
+  const NdtSensorModel& model = tree_.sensor_model_;
+  const auto& index = tree_.internals_->cells;
+  std::vector<ScanGaussian>& scan_gaussians = tree_.internals_->scan_gaussians;
+  scan_gaussians.resize(grid.cells.size());
+  constexpr size_t kBlock = tuning::kScanGaussiansPerTask;
+  const size_t blocks = (grid.cells.size() + kBlock - 1) / kBlock;
+  parallelFor(blocks, 1, [&](size_t b) {
+    for (size_t i = b * kBlock; i < std::min(grid.cells.size(), (b + 1) * kBlock); ++i) {
+      const LocalNdtCell& c = grid.cells[i];
+      ScanGaussian& g = scan_gaussians[i];
+      g.valid = false;
+      if (c.count < model.min_points_for_gaussian) continue;
+      auto* const* node = index.find(detail::packKey(c.key));
+      if (node && (*node)->payload()->gaussian_valid) continue;
+      g.valid = regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, g.inverse);
+    }
+  });
+  for (size_t i = 0; i < grid.cells.size(); ++i)
+    if (scan_gaussians[i].valid)
+      scan_gaussian_of[detail::packKey(grid.cells[i].key)] = static_cast<uint32_t>(i + 1);
+}
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
   auto& internals = *tree_.internals_;
@@ -70,154 +221,36 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   octomap::OcTreeKey origin_key;
   if (!tree_.coordToKeyChecked(origin_pt, origin_key)) return;  // origin outside the key space
   const NdtSensorModel& model = tree_.sensor_model_;
-  const double res = tree_.getResolution();
-  const Eigen::Vector3d origin(origin_pt.x(), origin_pt.y(), origin_pt.z());
-  const auto& index = internals.cells;
-
-  // The scan's own Gaussians, for cells the map has no Gaussian of yet (a
-  // ray through a cell with one uses the map's): one slot per local cell,
-  // the inverses computed on the tree's threads.
-  std::vector<ScanGaussian>& scan_gaussians = internals.scan_gaussians;
-  scan_gaussians.clear();
-  detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian
-                                                     ? grid.cells.size() + 16
-                                                     : 16);
-  if (model.judge_new_cells_by_scan_gaussian) {
-    scan_gaussians.resize(grid.cells.size());
-    constexpr size_t kBlock = tuning::kScanGaussiansPerTask;
-    const size_t blocks = (grid.cells.size() + kBlock - 1) / kBlock;
-    parallelFor(blocks, 1, [&](size_t b) {
-      for (size_t i = b * kBlock; i < std::min(grid.cells.size(), (b + 1) * kBlock); ++i) {
-        const LocalNdtCell& c = grid.cells[i];
-        ScanGaussian& g = scan_gaussians[i];
-        g.valid = false;
-        if (c.count < model.min_points_for_gaussian) continue;
-        auto* const* node = index.find(detail::packKey(c.key));
-        if (node && (*node)->payload()->gaussian_valid) continue;
-        g.valid = regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, g.inverse);
-      }
-    });
-    for (size_t i = 0; i < grid.cells.size(); ++i)
-      if (scan_gaussians[i].valid)
-        scan_gaussian_of[detail::packKey(grid.cells[i].key)] = static_cast<uint32_t>(i + 1);
-  }
-
-  // Each voxel is classified once per thread, on its first visit: no
-  // Gaussian (misses are counted as points), or a payload cell / scan
-  // Gaussian with its own pass record. Later visits cost one lookup.
-  auto castRange = [&](size_t begin, size_t end, RayScratch& local) {
-    for (size_t i = begin; i < end; ++i) {
-      const LocalNdtCell& c = grid.cells[i];
-      const Eigen::Vector3d dir_full = c.mean - origin;
-      const double length = dir_full.norm();
-      if (!(length > 1e-9)) continue;
-      const Eigen::Vector3d dir = dir_full / length;
-      const double n = c.count;
-      local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, res,
-                                         [&](const octomap::OcTreeKey& key) {
-        const uint64_t block_key = BlockMap::blockKey(key);
-        if (block_key != local.last_block_key || !local.last_block) {
-          local.last_block = &local.map.block(block_key);
-          local.last_block_key = block_key;
-        }
-        TraversalEntry* entry = &local.last_block->entries[BlockMap::childOf(key)];
-        if (entry->pass == TraversalEntry::kUnvisited) {
-          const uint64_t packed = detail::packKey(key);
-          entry->pass = TraversalEntry::kNoGaussian;
-          auto* const* node = index.find(packed);
-          const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
-          if (node || scan_g) {
-            entry->pass = static_cast<int32_t>(local.passes.size());
-            local.passes.push_back({node ? *node : nullptr, scan_g ? static_cast<int32_t>(*scan_g) : 0});
-          }
-        }
-        if (entry->pass < 0) {
-          entry->miss_points += c.count;
-          return;
-        }
-        PassRecord& rec = local.passes[static_cast<size_t>(entry->pass)];
-        const NdtCell* cell = rec.node ? rec.node->payload() : nullptr;
-        PassResult pass;
-        if (cell && cell->gaussian_valid)
-          pass = passEvidence(model, cell->moments.meanVector(),
-                              unpackSymmetric(cell->inverse_covariance), origin, dir, length, n);
-        else if (rec.scan_gaussian > 0)
-          pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
-                              scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
-        else {
-          entry->miss_points += c.count;  // a payload cell without a valid Gaussian
-          return;
-        }
-        if (!pass.counted) return;
-        if (pass.decisive) {
-          rec.decisive_fx += toFixed(pass.log_odds);
-          ++rec.decisive_rays;
-        } else {
-          rec.pass_fx += toFixed(pass.log_odds);
-        }
-      });
-    }
-  };
-  auto reset = [](RayScratch& s) {
-    s.map.newScan();
-    s.passes.clear();
-    s.traversed = 0;
-    s.last_block = nullptr;
-  };
-  // Each thread's table becomes a list of records in Morton order, sorted
-  // on that thread: its blocks are sorted by the Morton code of the block
-  // (a voxel's code is its block's, shifted, with the child index below),
-  // then read out child by child. The lists are merged in collectCellEvidence.
-  auto collect = [](RayScratch& s) {
-    s.block_order.clear();
-    s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
-      s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
-    });
-    detail::radixSortByKey(s.block_order, s.block_order_scratch,
-                           [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
-    s.evidence.clear();
-    detail::reserveWithHeadroom(s.evidence, 3 * s.block_order.size());
-    for (const RayScratch::BlockRef& ref : s.block_order) {
-      const octomap::OcTreeKey base = detail::unpackKey(ref.block->tagged & BlockMap::kKeyMask);
-      for (unsigned child = 0; child < 8; ++child) {
-        const TraversalEntry& e = ref.block->entries[child];
-        if (e.pass == TraversalEntry::kUnvisited) continue;
-        const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
-                                     static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
-                                     static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
-        RayEvidence r;
-        r.packed_key = detail::packKey(key);
-        r.morton = (ref.morton << 3) | child;
-        r.miss_points = e.miss_points;
-        if (e.pass >= 0) {
-          const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
-          r.node = p.node;
-          r.pass_fx = p.pass_fx;
-          r.decisive_fx = p.decisive_fx;
-          r.decisive_rays = p.decisive_rays;
-        }
-        s.evidence.push_back(r);
-      }
-    }
-  };
+  internals.scan_gaussians.clear();
+  detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian ? grid.cells.size() + 16
+                                                                                        : 16);
+  if (model.judge_new_cells_by_scan_gaussian) prepareScanGaussians(grid, scan_gaussian_of);
+  const RayCaster caster{model,
+                         grid,
+                         internals.cells,
+                         internals.scan_gaussians,
+                         scan_gaussian_of,
+                         Eigen::Vector3d(origin_pt.x(), origin_pt.y(), origin_pt.z()),
+                         origin_key,
+                         tree_.getResolution()};
   std::vector<RayScratch*> used;
   if (tree_.threads_ <= 1 || grid.cells.size() < tuning::kSerialRayCells) {
     RayScratch& local = internals.serial_rays;
-    reset(local);
-    castRange(0, grid.cells.size(), local);
+    resetRayScratch(local);
+    caster.cast(0, grid.cells.size(), local);
     used.push_back(&local);
   } else {
-    for (RayScratch& s : internals.thread_rays) reset(s);
+    for (RayScratch& s : internals.thread_rays) resetRayScratch(s);
     internals.arena(tree_.threads_).execute([&] {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), tuning::kRayCellsPerTask),
                         [&](const tbb::blocked_range<size_t>& r) {
-                          castRange(r.begin(), r.end(), internals.thread_rays.local());
+                          caster.cast(r.begin(), r.end(), internals.thread_rays.local());
                         });
     });
     for (RayScratch& s : internals.thread_rays)
       if (s.traversed > 0) used.push_back(&s);
   }
-  parallelFor(used.size(), 1, [&](size_t i) { collect(*used[i]); });
+  parallelFor(used.size(), 1, [&](size_t i) { sortRayEvidence(*used[i]); });
   for (RayScratch* s : used) {
     stats_.traversed_cells += s->traversed;
     internals.evidence.push_back(&s->evidence);
