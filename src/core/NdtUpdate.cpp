@@ -257,24 +257,101 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   }
 }
 
-// ---- gather: one update per touched cell, Morton order ------------------------------
+// ---- step 3: one update per touched cell, Morton order ------------------------------
+
+namespace {
+
+size_t lowerBound(const std::vector<RayEvidence>& l, uint64_t m) {
+  return static_cast<size_t>(
+      std::lower_bound(l.begin(), l.end(), m, [](const RayEvidence& r, uint64_t v) { return r.morton < v; }) -
+      l.begin());
+}
+
+// One Morton range of step 3: the threads' ray records of the range merged
+// with its local cells (the hits), one CellUpdate per cell, in order.
+struct EvidenceMerge {
+  const LocalNdtGrid& grid;
+  const std::vector<const std::vector<RayEvidence>*>& lists;  // per thread, Morton order
+  const std::vector<uint64_t>& cell_morton;                   // of the local cells
+  const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
+  double logit_hit, logit_miss;
+
+  void mergeRange(uint64_t m_first, uint64_t m_next, bool last, std::vector<CellUpdate>& part) const {
+    part.clear();
+    const size_t n_lists = lists.size();
+    std::vector<size_t> e(n_lists), e_end(n_lists);
+    size_t records = 0;
+    for (size_t l = 0; l < n_lists; ++l) {
+      e[l] = lowerBound(*lists[l], m_first);
+      e_end[l] = last ? lists[l]->size() : lowerBound(*lists[l], m_next);
+      records += e_end[l] - e[l];
+    }
+    auto cellBound = [&](uint64_t m) {
+      return static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m) - cell_morton.begin());
+    };
+    size_t c = cellBound(m_first);
+    const size_t c_end = last ? grid.cells.size() : cellBound(m_next);
+    detail::reserveWithHeadroom(part, records + (c_end - c));
+    for (;;) {
+      uint64_t m = c < c_end ? cell_morton[c] : ~0ull;
+      for (size_t l = 0; l < n_lists; ++l)
+        if (e[l] < e_end[l]) m = std::min(m, (*lists[l])[e[l]].morton);
+      if (m == ~0ull) break;  // 48-bit codes: never a real one
+      part.push_back(cellUpdate(m, e, e_end, c, c_end));
+    }
+  }
+
+  // The update of the cell with Morton code m; advances the list cursors
+  // and the local-cell cursor past it.
+  CellUpdate cellUpdate(uint64_t m, std::vector<size_t>& e, const std::vector<size_t>& e_end, size_t& c,
+                        size_t c_end) const {
+    CellUpdate u;
+    u.morton = m;
+    int64_t pass_fx = 0, decisive_fx = 0;
+    uint64_t miss_points = 0;
+    bool have_node = false;
+    // Integer sums: the same whichever thread saw which part of a cell.
+    for (size_t l = 0; l < lists.size(); ++l) {
+      if (e[l] == e_end[l] || (*lists[l])[e[l]].morton != m) continue;
+      const RayEvidence& r = (*lists[l])[e[l]++];
+      u.key = detail::unpackKey(r.packed_key);
+      pass_fx += r.pass_fx;
+      decisive_fx += r.decisive_fx;
+      miss_points += r.miss_points;
+      u.decisive_rays += r.decisive_rays;
+      if (r.node) u.node = r.node;
+      have_node = true;  // the ray step looked the cell up
+    }
+    if (c < c_end && cell_morton[c] == m) {
+      u.key = grid.cells[c].key;
+      u.local_cell = static_cast<int32_t>(c);
+      u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
+      ++c;
+    }
+    if (!have_node) {
+      auto* const* node = index.find(detail::packKey(u.key));
+      u.node = node ? *node : nullptr;
+    }
+    u.other_log_odds = static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
+    u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
+    return u;
+  }
+};
+
+}  // namespace
 
 void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
-  const double logit_hit = logit(model.prob_hit);
-  const double logit_miss = logit(model.prob_miss);
-  const auto& index = tree_.internals_->cells;
   // One list of ray evidence per thread that cast rays, each in Morton
   // order; a cell appears at most once per list.
   const std::vector<const std::vector<RayEvidence>*>& lists = tree_.internals_->evidence;
-  const size_t n_lists = lists.size();
   std::vector<uint64_t> cell_morton(grid.cells.size());
   for (size_t c = 0; c < grid.cells.size(); ++c) cell_morton[c] = mortonCode(grid.cells[c].key);
+  const EvidenceMerge merge{grid, lists, cell_morton, tree_.internals_->cells, logit(model.prob_hit),
+                            logit(model.prob_miss)};
 
   // Parts: Morton ranges [m_begin[p], m_begin[p + 1]), bounded by quantiles
-  // of the longest list. Each part merges the lists' records of its range
-  // with its local cells (the hits); concatenated in order, the parts are
-  // sorted.
+  // of the longest list; concatenated in order, the parts are sorted.
   const size_t parts = tree_.threads_ <= 1 ? 1 : tuning::kPartsPerThread * tree_.threads_;
   std::vector<uint64_t> m_begin(parts + 1, ~0ull);
   m_begin[0] = 0;
@@ -283,69 +360,9 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
     if (!longest || l->size() > longest->size()) longest = l;
   for (size_t p = 1; p < parts; ++p)
     m_begin[p] = longest && !longest->empty() ? (*longest)[p * longest->size() / parts].morton : ~0ull;
-  auto lowerBound = [](const std::vector<RayEvidence>& l, uint64_t m) {
-    return static_cast<size_t>(std::lower_bound(l.begin(), l.end(), m,
-                                                [](const RayEvidence& r, uint64_t v) { return r.morton < v; }) -
-                               l.begin());
-  };
   std::vector<std::vector<CellUpdate>>& out = tree_.internals_->update_parts;
   out.resize(parts);
-  parallelFor(parts, 1, [&](size_t p) {
-    std::vector<CellUpdate>& part = out[p];
-    part.clear();
-    const bool last = p + 1 == parts;
-    std::vector<size_t> e(n_lists), e_end(n_lists);
-    size_t records = 0;
-    for (size_t l = 0; l < n_lists; ++l) {
-      e[l] = lowerBound(*lists[l], m_begin[p]);
-      e_end[l] = last ? lists[l]->size() : lowerBound(*lists[l], m_begin[p + 1]);
-      records += e_end[l] - e[l];
-    }
-    size_t c = static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m_begin[p]) -
-                                   cell_morton.begin());
-    const size_t c_end = last ? grid.cells.size()
-                              : static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(),
-                                                                     m_begin[p + 1]) -
-                                                    cell_morton.begin());
-    detail::reserveWithHeadroom(part, records + (c_end - c));
-    for (;;) {
-      uint64_t m = c < c_end ? cell_morton[c] : ~0ull;
-      for (size_t l = 0; l < n_lists; ++l)
-        if (e[l] < e_end[l]) m = std::min(m, (*lists[l])[e[l]].morton);
-      if (m == ~0ull) break;  // 48-bit codes: never a real one
-      CellUpdate u;
-      u.morton = m;
-      int64_t pass_fx = 0, decisive_fx = 0;
-      uint64_t miss_points = 0;
-      bool have_node = false;
-      // Integer sums: the same whichever thread saw which part of a cell.
-      for (size_t l = 0; l < n_lists; ++l) {
-        if (e[l] == e_end[l] || (*lists[l])[e[l]].morton != m) continue;
-        const RayEvidence& r = (*lists[l])[e[l]++];
-        u.key = detail::unpackKey(r.packed_key);
-        pass_fx += r.pass_fx;
-        decisive_fx += r.decisive_fx;
-        miss_points += r.miss_points;
-        u.decisive_rays += r.decisive_rays;
-        if (r.node) u.node = r.node;
-        have_node = true;  // the ray step looked the cell up
-      }
-      if (c < c_end && cell_morton[c] == m) {
-        u.key = grid.cells[c].key;
-        u.local_cell = static_cast<int32_t>(c);
-        u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
-        ++c;
-      }
-      if (!have_node) {
-        auto* const* node = index.find(detail::packKey(u.key));
-        u.node = node ? *node : nullptr;
-      }
-      u.other_log_odds =
-          static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
-      u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
-      part.push_back(u);
-    }
-  });
+  parallelFor(parts, 1, [&](size_t p) { merge.mergeRange(m_begin[p], m_begin[p + 1], p + 1 == parts, out[p]); });
   std::vector<size_t> offset(parts + 1, 0);
   for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + out[p].size();
   // Every slot is overwritten, so only slots beyond the last scan's are
@@ -367,7 +384,7 @@ const CellUpdate* NdtUpdate::findUpdate(const octomap::OcTreeKey& key) const {
   return (it != updates_.end() && it->morton == m) ? &*it : nullptr;
 }
 
-// ---- step 5: apply in one depth-first walk ------------------------------------------
+// ---- step 5: the write to the tree, one depth-first walk ----------------------------
 
 void NdtUpdate::refreshGaussian(const NdtSensorModel& model, NdtCell& cell) {
   cell.gaussian_valid = false;
