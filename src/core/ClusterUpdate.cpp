@@ -14,8 +14,14 @@ inline double logit(double p) { return std::log(p / (1.0 - p)); }
 
 }  // namespace
 
-ClusterUpdate::ClusterUpdate(NdtUpdate& update, const LocalNdtGrid& grid)
-    : update_(update), tree_(update.tree_), grid_(grid), settings_(update.tree_.clustering_) {}
+ClusterUpdate::ClusterUpdate(ClusteredNdtOcTree& tree, std::vector<CellUpdate>& updates, const LocalNdtGrid& grid,
+                             ScanUpdateStats& stats, ParallelFor parallel_for)
+    : tree_(tree),
+      updates_(updates),
+      grid_(grid),
+      stats_(stats),
+      parallel_for_(std::move(parallel_for)),
+      settings_(tree.clustering_) {}
 
 ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) const {
   auto* const* node = tree_.internals_->cells.find(detail::packKey(key));
@@ -23,17 +29,17 @@ ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) con
 }
 
 size_t ClusterUpdate::updatePartCount() const {
-  return tree_.threads_ <= 1 || update_.updates_.size() < tuning::kSerialUpdates
+  return tree_.threads_ <= 1 || updates_.size() < tuning::kSerialUpdates
              ? 1
              : tuning::kPartsPerThread * tree_.threads_;
 }
 
 template <typename Keep>
 std::vector<uint32_t> ClusterUpdate::selectUpdates(Keep keep) {
-  const size_t n = update_.updates_.size();
+  const size_t n = updates_.size();
   const size_t parts = updatePartCount();
   std::vector<std::vector<uint32_t>> found(parts);
-  update_.parallelFor(parts, 1, [&](size_t p) {
+  parallel_for_(parts, [&](size_t p) {
     for (size_t i = p * n / parts; i < (p + 1) * n / parts; ++i)
       if (keep(i)) found[p].push_back(static_cast<uint32_t>(i));
   });
@@ -76,7 +82,7 @@ void ClusterUpdate::updateMemberships() {
 
 void ClusterUpdate::collectMembers() {
   ClusterIndex& clusters = tree_.clusters_;
-  std::vector<CellUpdate>& updates = update_.updates_;
+  std::vector<CellUpdate>& updates = updates_;
   std::vector<MemberScratch>& members = members_;
 
   // Members the scan touched: rule 3, evidence counts, the S_i they share.
@@ -145,7 +151,7 @@ ClusterUpdate::MemberScratch ClusterUpdate::memberOf(const CellUpdate& u, const 
 }
 
 void ClusterUpdate::updateDeltas() {
-  std::vector<CellUpdate>& updates = update_.updates_;
+  std::vector<CellUpdate>& updates = updates_;
   // Memberships against the cluster's other observed cells; below the
   // threshold a cell leaves (and shares nothing).
   for (MemberScratch& m : members_) {
@@ -166,7 +172,7 @@ void ClusterUpdate::updateDeltas() {
 
 void ClusterUpdate::shareEvidence() {
   ClusterIndex& clusters = tree_.clusters_;
-  std::vector<CellUpdate>& updates = update_.updates_;
+  std::vector<CellUpdate>& updates = updates_;
   const std::vector<MemberScratch>& members = members_;
   for (const MemberScratch& m : members) {
     if (m.touched == SIZE_MAX || m.S == 0.0) continue;
@@ -190,9 +196,9 @@ void ClusterUpdate::shareEvidence() {
     c.last_scan = scan;
     c.observed_passes = static_cast<float>(t.E);
     if (!t.any_shared) continue;
-    ++update_.stats_.clusters_touched;
+    ++stats_.clusters_touched;
     for (const octomap::OcTreeKey& key : c.members) {
-      if (update_.findUpdate(key)) continue;  // observed: done above
+      if (findCellUpdate(updates_, key)) continue;  // observed: done above
       ClusteredNdtOcTreeNode* node = cellAt(key);
       if (!node) continue;
       CellUpdate u;
@@ -203,7 +209,7 @@ void ClusterUpdate::shareEvidence() {
       u.shared_log_odds =
           static_cast<float>(settings_.w_cluster * node->payload()->membership * t.sigma);
       via_cluster.push_back(u);
-      ++update_.stats_.cluster_cells_updated;
+      ++stats_.cluster_cells_updated;
     }
   }
   // Applied after the scan's own updates, in a second walk of their own
@@ -273,11 +279,11 @@ bool ClusterUpdate::canGrowInto(const ClusteredNdtOcTreeNode* node, uint16_t cls
 }
 
 std::vector<ClusterUpdate::GrowthPart> ClusterUpdate::findGrowthSeeds() {
-  const std::vector<CellUpdate>& updates = update_.updates_;
+  const std::vector<CellUpdate>& updates = updates_;
   const size_t n = updates.size();
   const size_t part_count = updatePartCount();
   std::vector<GrowthPart> parts(part_count);
-  update_.parallelFor(part_count, 1, [&](size_t p) {
+  parallel_for_(part_count, [&](size_t p) {
     GrowthPart& part = parts[p];
     for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
       const CellUpdate& u = updates[i];
@@ -298,7 +304,7 @@ std::vector<ClusterUpdate::GrowthPart> ClusterUpdate::findGrowthSeeds() {
                                         static_cast<octomap::key_type>(u.key[2] + dz));
             ClusteredNdtOcTreeNode* other = cellAt(nk);
             if (!canGrowInto(other, cls, inst)) continue;
-            const CellUpdate* hit = update_.findUpdate(nk);
+            const CellUpdate* hit = findCellUpdate(updates_, nk);
             part.neighbours.push_back({nk, other, hit && hit->local_cell >= 0});
             ++seed.neighbours;
           }

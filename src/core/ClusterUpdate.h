@@ -30,7 +30,11 @@ namespace cndt {
 
 class ClusterUpdate {
  public:
-  ClusterUpdate(NdtUpdate& update, const LocalNdtGrid& grid);
+  /// The step works on the tree, the scan's sorted updates (which it
+  /// amends) and its local grid; it counts into `stats` and runs its
+  /// parallel scans through `parallel_for`.
+  ClusterUpdate(ClusteredNdtOcTree& tree, std::vector<CellUpdate>& updates, const LocalNdtGrid& grid,
+                ScanUpdateStats& stats, ParallelFor parallel_for);
   /// Step 4a, before the write: rule 3, the evidence counts o, e of the
   /// members the scan touched, their memberships delta (leaving below the
   /// threshold) and the S_i each one shares.
@@ -75,7 +79,7 @@ class ClusterUpdate {
     std::vector<GrowthNeighbour> neighbours;
   };
 
-  /// How many parts a parallel scan over updates_ splits it into (part p:
+  /// How many parts a parallel scan over the updates splits them into (part p:
   /// indices [p n / parts, (p + 1) n / parts)).
   size_t updatePartCount() const;
   /// Indices i of updates_ with keep(i), in order: the scan over all of a
@@ -95,9 +99,11 @@ class ClusterUpdate {
   void growFrom(const GrowthSeed& seed, const GrowthPart& part, std::vector<uint32_t>& grown);
   ClusteredNdtOcTreeNode* cellAt(const octomap::OcTreeKey& key) const;
 
-  NdtUpdate& update_;
   ClusteredNdtOcTree& tree_;
+  std::vector<CellUpdate>& updates_;
   const LocalNdtGrid& grid_;
+  ScanUpdateStats& stats_;
+  ParallelFor parallel_for_;
   const ClusteringSettings& settings_;
   std::vector<MemberScratch> members_;  // members the scan touched (step 4)
   std::vector<Touched> touched_;

@@ -377,11 +377,11 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   });
 }
 
-const CellUpdate* NdtUpdate::findUpdate(const octomap::OcTreeKey& key) const {
+const CellUpdate* findCellUpdate(const std::vector<CellUpdate>& updates, const octomap::OcTreeKey& key) {
   const uint64_t m = mortonCode(key);
-  auto it = std::lower_bound(updates_.begin(), updates_.end(), m,
+  auto it = std::lower_bound(updates.begin(), updates.end(), m,
                              [](const CellUpdate& u, uint64_t v) { return u.morton < v; });
-  return (it != updates_.end() && it->morton == m) ? &*it : nullptr;
+  return (it != updates.end() && it->morton == m) ? &*it : nullptr;
 }
 
 // ---- step 5: the write to the tree, one depth-first walk ----------------------------
@@ -672,7 +672,8 @@ void NdtUpdate::runSteps(const octomap::Pointcloud& points, const uint32_t* labe
   }
   ++tree_.scan_count_;
   const bool objects = clusteringActive(tree_);
-  ClusterUpdate clusters(*this, grid);
+  ClusterUpdate clusters(tree_, updates_, grid, stats_,
+                         [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); });
   if (objects) {
     detail::StageTimer t(stats_.seconds_clusters);
     clusters.updateMemberships();  // 4a. rule 3, evidence counts, memberships delta

@@ -99,6 +99,10 @@ struct CellUpdate {
 };
 static_assert(sizeof(CellUpdate) == 64, "CellUpdate is meant to fill one cache line");
 
+/// The update of `key` in a scan's list sorted by Morton code, if it has one
+/// (binary search).
+const CellUpdate* findCellUpdate(const std::vector<CellUpdate>& updates, const octomap::OcTreeKey& key);
+
 class NdtUpdate {
  public:
   explicit NdtUpdate(ClusteredNdtOcTree& tree);
@@ -114,9 +118,6 @@ class NdtUpdate {
   void runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
                           const octomap::point3d& origin, double maxrange);
 
-  /// The update of `key` in this scan, if it has one (binary search).
-  const CellUpdate* findUpdate(const octomap::OcTreeKey& key) const;
-
   /// Recomputes every cell's regularised inverse covariance (settings changed).
   static void refreshAllGaussians(ClusteredNdtOcTree& tree);
   /// Recomputes one cell's derived Gaussian state from its moments.
@@ -128,7 +129,6 @@ class NdtUpdate {
  private:
   enum class Clamp { Ndt, OctoMap };
 
-  friend class ClusterUpdate;
   void runSteps(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
                 double maxrange);
   void buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
