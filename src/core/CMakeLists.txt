@@ -3,6 +3,7 @@
 set(CNDT_CORE_SOURCES
   AtomicFile.cpp
   BinaryStream.cpp
+  CellGaussian.cpp
   ClusterIndex.cpp
   ClusterUpdate.cpp
   ClusteredNdtOcTree.cpp
@@ -14,6 +15,7 @@ set(CNDT_CORE_SOURCES
   NdtMoments.cpp
   NdtUpdate.cpp
   OctoMapFormats.cpp
+  OctoMapLabelledUpdate.cpp
   OctoMapHeader.cpp
   RangeLimits.cpp
   SemanticKittiLabels.cpp

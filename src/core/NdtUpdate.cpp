@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CellGaussian.h"
 #include "ClusterUpdate.h"
 #include "RadixSort.h"
 #include "StageTimer.h"
@@ -386,18 +387,9 @@ const CellUpdate* findCellUpdate(const std::vector<CellUpdate>& updates, const o
 
 // ---- step 5: the write to the tree, one depth-first walk ----------------------------
 
-void NdtUpdate::refreshGaussian(const NdtSensorModel& model, NdtCell& cell) {
-  cell.gaussian_valid = false;
-  if (cell.moments.count < static_cast<float>(model.min_points_for_gaussian)) return;
-  Eigen::Matrix3d inv;
-  if (!regularizedInverseCovariance(cell.moments.covariance(), model.eigenvalue_ratio, inv)) return;
-  cell.inverse_covariance = packSymmetric(inv);
-  cell.gaussian_valid = true;
-}
-
 void NdtUpdate::refreshAllGaussians(ClusteredNdtOcTree& tree) {
   tree.internals_->cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
-    refreshGaussian(tree.sensor_model_, *node->payload());
+    detail::refreshCellGaussian(tree.sensor_model_, *node->payload());
   });
 }
 
@@ -428,7 +420,7 @@ void NdtUpdate::mergeHit(NdtCell& cell, const LocalNdtCell& local) const {
     cell.labels.scale(static_cast<float>(kept / old_count));
   }
   for (const auto& [label, points] : local.labels) cell.labels.add(label, static_cast<float>(points));
-  refreshGaussian(model, cell);
+  detail::refreshCellGaussian(model, cell);
 }
 
 // What one part of the tree walk changed beyond its own nodes; merged (in
@@ -708,49 +700,6 @@ void NdtUpdate::buildScanGrid(const octomap::Pointcloud& points, const uint32_t*
 bool NdtUpdate::clusteringActive(const ClusteredNdtOcTree& tree) {
   return tree.mode_ == UpdateMode::ClusteredNdtOm && tree.clustering_.enabled &&
          tree.clustering_.w_cluster > 0.0;
-}
-
-void NdtUpdate::runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
-                                   const octomap::point3d& origin, double maxrange) {
-  octomap::KeySet free_cells, occupied_cells;
-  tree_.computeUpdate(points, origin, free_cells, occupied_cells, maxrange);
-  LocalGridLimits limits;
-  limits.max_range_m = maxrange;
-  const LocalNdtGrid grid = buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits);
-  detail::FlatKeyMap<int32_t> local_of(grid.cells.size() + 16);
-  for (size_t i = 0; i < grid.cells.size(); ++i)
-    local_of[detail::packKey(grid.cells[i].key)] = static_cast<int32_t>(i) + 1;
-
-  const auto& index = tree_.internals_->cells;
-  updates_.clear();
-  updates_.reserve(free_cells.size() + occupied_cells.size());
-  auto add = [&](const octomap::OcTreeKey& key, bool hit) {
-    CellUpdate u;
-    u.key = key;
-    u.morton = mortonCode(key);
-    const uint64_t packed = detail::packKey(key);
-    if (hit) {
-      u.hit_log_odds = tree_.prob_hit_log;
-      const int32_t* local = local_of.find(packed);
-      u.local_cell = local ? *local - 1 : -1;
-    } else {
-      u.other_log_odds = tree_.prob_miss_log;
-    }
-    auto* const* node = index.find(packed);
-    u.node = node ? *node : nullptr;
-    updates_.push_back(u);
-  };
-  for (const auto& k : free_cells) add(k, false);
-  for (const auto& k : occupied_cells) add(k, true);
-  std::sort(updates_.begin(), updates_.end(),
-            [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
-  stats_.points_in = points.size();
-  stats_.points_used = grid.points_used;
-  stats_.points_skipped = grid.points_skipped;
-  stats_.local_cells = grid.cells.size();
-  writeToTree(grid, Clamp::OctoMap);
-  tree_.last_stats_ = stats_;
-  ++tree_.scan_count_;
 }
 
 }  // namespace cndt

@@ -120,8 +120,6 @@ class NdtUpdate {
 
   /// Recomputes every cell's regularised inverse covariance (settings changed).
   static void refreshAllGaussians(ClusteredNdtOcTree& tree);
-  /// Recomputes one cell's derived Gaussian state from its moments.
-  static void refreshGaussian(const NdtSensorModel& model, NdtCell& cell);
   /// Removes a payload cell from the cell index and its cluster and clears
   /// its payload (the node itself stays).
   static void forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key);

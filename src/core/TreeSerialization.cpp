@@ -29,6 +29,7 @@
 #endif
 
 #include "BinaryStream.h"
+#include "CellGaussian.h"
 #include "CellSerialization.h"
 #include "NdtUpdate.h"
 #include "OctoMapHeader.h"
@@ -300,7 +301,7 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
     internals_->cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
       NdtCell& cell = *node->payload();
       if (cell.cluster != 0 && !clusters_.isLive(cell.cluster)) clusters_ok = false;
-      NdtUpdate::refreshGaussian(sensor_model_, cell);
+      detail::refreshCellGaussian(sensor_model_, cell);
     });
     if (!clusters_ok) throw MapFormatError("corrupt map data: a cell names an unknown cluster");
     for (const auto& e : snap.live)
