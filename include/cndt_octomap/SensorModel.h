@@ -28,7 +28,7 @@ struct NdtSensorModel {
   /// Lower log-odds clamp, a setting of its own: the reference's symmetric
   /// -255 keeps cells that were long seen free from ever turning occupied
   /// again (nothing can arrive) and keeps distant free cells from pruning.
-  /// The default is chosen by measurement (README, "Choosing the free clamp").
+  /// The default is chosen by measurement (docs/design.md, "Choosing the free clamp").
   double clamp_min_log_odds = -10.0;
   /// Cap on a cell's point count N: past it old moments are down-weighted,
   /// so a cell keeps adapting (the reference's 10000).
@@ -54,7 +54,7 @@ struct NdtSensorModel {
   /// alone it counts as a miss in the membership evidence. On car roofs
   /// such grazing passes lowered the memberships of cells that, hidden
   /// later, then kept a departed car in the map for 7 extra scans
-  /// (README, "Decisive passes").
+  /// (docs/design.md, the table of departures from the paper).
   bool decisive_needs_free_evidence = true;
   /// A traversed cell that has no Gaussian in the map yet but is hit in this
   /// scan is judged by the scan's own Gaussian of it. The reference updates
