@@ -164,6 +164,89 @@ LocalNdtGrid buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t
   return grid;
 }
 
+namespace {
+
+using Voxels = std::vector<std::pair<uint64_t, Accumulator*>>;
+
+// Bucket bounds: quantiles of a sample of the chunks' Morton codes (bucket
+// b holds the codes in [bound[b-1], bound[b])).
+std::vector<uint64_t> bucketBounds(const std::vector<ChunkGrid>& parts, size_t chunks,
+                                   std::vector<uint64_t>& sample) {
+  sample.clear();
+  for (size_t c = 0; c < chunks; ++c)
+    for (size_t i = 0; i < parts[c].morton.size(); i += kSampleStride) sample.push_back(parts[c].morton[i]);
+  std::sort(sample.begin(), sample.end());
+  const size_t buckets = std::max<size_t>(1, std::min(kMaxBuckets, sample.size() / 8));
+  std::vector<uint64_t> bound(buckets - 1);
+  for (size_t b = 1; b < buckets; ++b) bound[b - 1] = sample[b * sample.size() / buckets];
+  return bound;
+}
+
+// A chunk's accumulators by bucket, in chunk order (a counting sort).
+void sortChunkByBucket(ChunkGrid& part, const std::vector<uint64_t>& bound) {
+  const size_t buckets = bound.size() + 1;
+  std::vector<uint32_t> bucket_of(part.acc.size());
+  part.bucket_start.assign(buckets + 1, 0);
+  for (size_t i = 0; i < part.acc.size(); ++i) {
+    bucket_of[i] =
+        static_cast<uint32_t>(std::upper_bound(bound.begin(), bound.end(), part.morton[i]) - bound.begin());
+    ++part.bucket_start[bucket_of[i] + 1];
+  }
+  for (size_t b = 0; b < buckets; ++b) part.bucket_start[b + 1] += part.bucket_start[b];
+  std::vector<uint32_t> next(part.bucket_start.begin(), part.bucket_start.end() - 1);
+  part.by_bucket.resize(part.acc.size());
+  for (size_t i = 0; i < part.acc.size(); ++i) part.by_bucket[next[bucket_of[i]]++] = static_cast<uint32_t>(i);
+}
+
+// One bucket: the pieces of each voxel merged into its first one, the
+// voxels ordered by code (keys are unique, so the order is determined).
+void mergeBucket(std::vector<ChunkGrid>& parts, size_t chunks, size_t b, Bucket& bucket) {
+  size_t pieces = 0;
+  for (size_t c = 0; c < chunks; ++c) pieces += parts[c].bucket_start[b + 1] - parts[c].bucket_start[b];
+  Voxels& out = bucket.voxels;
+  out.clear();
+  out.reserve(pieces);
+  bucket.index.clear();
+  if (chunks > 1) bucket.index.reserve(pieces);
+  for (size_t c = 0; c < chunks; ++c) {
+    ChunkGrid& p = parts[c];
+    for (uint32_t k = p.bucket_start[b]; k < p.bucket_start[b + 1]; ++k) {
+      const uint32_t i = p.by_bucket[k];
+      Accumulator& a = p.acc[i];
+      if (chunks == 1) {  // one chunk: every voxel is whole already
+        out.emplace_back(p.morton[i], &a);
+        continue;
+      }
+      uint32_t& slot = bucket.index[detail::packKey(a.key)];
+      if (slot == 0) {
+        out.emplace_back(p.morton[i], &a);
+        slot = static_cast<uint32_t>(out.size());
+      } else {
+        mergeInto(*out[slot - 1].second, a);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+}
+
+// A voxel's sums become its cell: mean, scatter about the mean, labels.
+void writeCell(Accumulator& a, double resolution, LocalNdtCell& cell) {
+  cell.key = a.key;
+  cell.count = a.count;
+  const double n = a.count;
+  const Eigen::Vector3d s(a.sx, a.sy, a.sz);
+  const Eigen::Vector3d center((a.key[0] - kCenter + 0.5) * resolution, (a.key[1] - kCenter + 0.5) * resolution,
+                               (a.key[2] - kCenter + 0.5) * resolution);
+  cell.mean = center + s / n;
+  Eigen::Matrix3d sq;
+  sq << a.sxx, a.sxy, a.sxz, a.sxy, a.syy, a.syz, a.sxz, a.syz, a.szz;
+  cell.scatter = sq - s * s.transpose() / n;
+  cell.labels = std::move(a.labels);
+  cell.labels.sortHeaviestFirst();
+}
+
+}  // namespace
+
 void buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels,
                        const octomap::point3d& origin, double resolution,
                        const LocalGridLimits& limits, const ParallelFor& parallel,
@@ -192,65 +275,12 @@ void buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels
   // The merge runs in Morton ranges (buckets), each on its own: a voxel has
   // one Morton code, so all its pieces meet in one bucket, and the buckets
   // laid end to end are the cells in Morton order (the order every later
-  // step walks). Bucket bounds are quantiles of a sample of the codes.
-  std::vector<uint64_t>& sample = w.sample;
-  sample.clear();
-  for (size_t c = 0; c < chunks; ++c)
-    for (size_t i = 0; i < parts[c].morton.size(); i += kSampleStride) sample.push_back(parts[c].morton[i]);
-  std::sort(sample.begin(), sample.end());
-  const size_t buckets = std::max<size_t>(1, std::min(kMaxBuckets, sample.size() / 8));
-  std::vector<uint64_t> bound(buckets - 1);  // bucket b: codes in [bound[b-1], bound[b])
-  for (size_t b = 1; b < buckets; ++b) bound[b - 1] = sample[b * sample.size() / buckets];
-  auto bucketOf = [&](uint64_t m) {
-    return static_cast<size_t>(std::upper_bound(bound.begin(), bound.end(), m) - bound.begin());
-  };
-  // Each chunk's accumulators by bucket, in chunk order (a counting sort).
-  parallel(chunks, [&](size_t c) {
-    ChunkGrid& part = parts[c];
-    std::vector<uint32_t> bucket_of(part.acc.size());
-    part.bucket_start.assign(buckets + 1, 0);
-    for (size_t i = 0; i < part.acc.size(); ++i) {
-      bucket_of[i] = static_cast<uint32_t>(bucketOf(part.morton[i]));
-      ++part.bucket_start[bucket_of[i] + 1];
-    }
-    for (size_t b = 0; b < buckets; ++b) part.bucket_start[b + 1] += part.bucket_start[b];
-    std::vector<uint32_t> next(part.bucket_start.begin(), part.bucket_start.end() - 1);
-    part.by_bucket.resize(part.acc.size());
-    for (size_t i = 0; i < part.acc.size(); ++i) part.by_bucket[next[bucket_of[i]]++] = static_cast<uint32_t>(i);
-  });
-  // Per bucket: merge the pieces of each voxel into its first one, then
-  // order the voxels by code (keys are unique, so the order is determined).
+  // step walks).
+  const std::vector<uint64_t> bound = bucketBounds(parts, chunks, w.sample);
+  const size_t buckets = bound.size() + 1;
+  parallel(chunks, [&](size_t c) { sortChunkByBucket(parts[c], bound); });
   if (w.buckets.size() < buckets) w.buckets.resize(buckets);
-  parallel(buckets, [&](size_t b) {
-    Bucket& bucket = w.buckets[b];
-    size_t pieces = 0;
-    for (size_t c = 0; c < chunks; ++c) pieces += parts[c].bucket_start[b + 1] - parts[c].bucket_start[b];
-    std::vector<std::pair<uint64_t, Accumulator*>>& out = bucket.voxels;
-    out.clear();
-    out.reserve(pieces);
-    bucket.index.clear();
-    if (chunks > 1) bucket.index.reserve(pieces);
-    for (size_t c = 0; c < chunks; ++c) {
-      ChunkGrid& p = parts[c];
-      for (uint32_t k = p.bucket_start[b]; k < p.bucket_start[b + 1]; ++k) {
-        const uint32_t i = p.by_bucket[k];
-        Accumulator& a = p.acc[i];
-        if (chunks == 1) {  // one chunk: every voxel is whole already
-          out.emplace_back(p.morton[i], &a);
-          continue;
-        }
-        uint32_t& slot = bucket.index[detail::packKey(a.key)];
-        if (slot == 0) {
-          out.emplace_back(p.morton[i], &a);
-          slot = static_cast<uint32_t>(out.size());
-        } else {
-          mergeInto(*out[slot - 1].second, a);
-        }
-      }
-    }
-    std::sort(out.begin(), out.end(),
-              [](const auto& l, const auto& r) { return l.first < r.first; });
-  });
+  parallel(buckets, [&](size_t b) { mergeBucket(parts, chunks, b, w.buckets[b]); });
   std::vector<size_t>& offset = w.offset;
   offset.assign(buckets + 1, 0);
   for (size_t b = 0; b < buckets; ++b) offset[b + 1] = offset[b] + w.buckets[b].voxels.size();
@@ -258,24 +288,8 @@ void buildLocalNdtGrid(const octomap::Pointcloud& points, const uint32_t* labels
   // Every cell is overwritten below, so only new slots are initialised.
   grid.cells.resize(offset.back());
   parallel(buckets, [&](size_t b) {
-    const std::vector<std::pair<uint64_t, Accumulator*>>& voxels = w.buckets[b].voxels;
-    for (size_t k = 0; k < voxels.size(); ++k) {
-      Accumulator& a = *voxels[k].second;
-      LocalNdtCell& cell = grid.cells[offset[b] + k];
-      cell.key = a.key;
-      cell.count = a.count;
-      const double n = a.count;
-      const Eigen::Vector3d s(a.sx, a.sy, a.sz);
-      const Eigen::Vector3d center((a.key[0] - kCenter + 0.5) * resolution,
-                                   (a.key[1] - kCenter + 0.5) * resolution,
-                                   (a.key[2] - kCenter + 0.5) * resolution);
-      cell.mean = center + s / n;
-      Eigen::Matrix3d sq;
-      sq << a.sxx, a.sxy, a.sxz, a.sxy, a.syy, a.syz, a.sxz, a.syz, a.szz;
-      cell.scatter = sq - s * s.transpose() / n;
-      cell.labels = std::move(a.labels);
-      cell.labels.sortHeaviestFirst();
-    }
+    const Voxels& voxels = w.buckets[b].voxels;
+    for (size_t k = 0; k < voxels.size(); ++k) writeCell(*voxels[k].second, resolution, grid.cells[offset[b] + k]);
   });
 }
 

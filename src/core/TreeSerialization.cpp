@@ -132,6 +132,100 @@ ClusteringSettings readClustering(detail::BinaryReader& r) {
   return c;
 }
 
+// Everything the data block holds before the nodes, checked.
+struct MapHeader {
+  double resolution = 0.0;
+  uint8_t mode = 0;
+  float octomap_params[5] = {};  // clamping min, max, log-odds hit, miss, occupancy threshold
+  NdtSensorModel model;
+  ClusteringSettings clustering;
+  uint64_t scans = 0;
+  ClusterIndex::Snapshot clusters;
+};
+
+MapHeader readMapHeader(detail::BinaryReader& r) {
+  MapHeader h;
+  const uint32_t version = r.get<uint32_t>("format version");
+  if (version != kFormatVersion)
+    throw MapFormatError("map format version " + std::to_string(version) +
+                         " is not supported (this build reads version " + std::to_string(kFormatVersion) + ")");
+  h.resolution = r.get<double>("resolution");
+  if (!(h.resolution > 0.0) || !std::isfinite(h.resolution)) throw MapFormatError("corrupt map header: resolution");
+  h.mode = r.get<uint8_t>("update mode");
+  if (h.mode > static_cast<uint8_t>(UpdateMode::ClusteredNdtOm))
+    throw MapFormatError("corrupt map header: unknown update mode");
+  for (float& p : h.octomap_params) {
+    p = r.get<float>("OctoMap parameters");
+    if (!std::isfinite(p)) throw MapFormatError("corrupt map header: OctoMap parameters");
+  }
+  h.model = readSensorModel(r);
+  h.clustering = readClustering(r);
+  try {
+    h.model.validate();
+    h.clustering.validate();
+  } catch (const std::invalid_argument& e) {
+    throw MapFormatError(std::string("corrupt map header: ") + e.what());
+  }
+  h.scans = r.get<uint64_t>("scan count");
+  ClusterIndex::Snapshot& snap = h.clusters;
+  snap.id_capacity = r.get<uint32_t>("cluster ids");
+  const uint32_t live = r.get<uint32_t>("cluster ids");
+  if (snap.id_capacity < 1 || live >= snap.id_capacity) throw MapFormatError("corrupt map header: cluster ids");
+  snap.live.reserve(std::min<uint32_t>(live, 1u << 16));  // the data itself bounds the rest
+  for (uint32_t i = 0; i < live; ++i) {
+    ClusterIndex::Snapshot::Entry e{};
+    e.id = r.get<uint32_t>("cluster ids");
+    e.label = r.get<uint16_t>("cluster ids");
+    e.instance = r.get<uint16_t>("cluster ids");
+    snap.live.push_back(e);
+  }
+  return h;
+}
+
+// The nodes, depth first: each node's data, then its child mask.
+void readNodes(detail::BinaryReader& r, ClusteredNdtOcTree& tree, ClusteredNdtOcTreeNode* node, unsigned depth,
+               unsigned tree_depth, uint64_t& nodes) {
+  detail::readNodeData(r, *node);
+  ++nodes;
+  if (node->hasPayload() && depth != tree_depth)
+    throw MapFormatError("corrupt map data: cell payload on an inner node");
+  const uint8_t children = r.get<uint8_t>("child mask");
+  if (children != 0 && depth == tree_depth) throw MapFormatError("corrupt map data: children below the leaf level");
+  for (unsigned i = 0; i < 8; ++i)
+    if (children & (1u << i)) readNodes(r, tree, tree.createNodeChild(node, i), depth + 1, tree_depth, nodes);
+}
+
+// Derives every cell's Gaussian; every cluster id a cell names must be a
+// live cluster of the header, and every cluster must have a member.
+void refreshCellsAndCheckClusters(detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& cells, const ClusterIndex& clusters,
+                                  const ClusterIndex::Snapshot& snap, const NdtSensorModel& model) {
+  bool clusters_ok = true;
+  cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
+    NdtCell& cell = *node->payload();
+    if (cell.cluster != 0 && !clusters.isLive(cell.cluster)) clusters_ok = false;
+    detail::refreshCellGaussian(model, cell);
+  });
+  if (!clusters_ok) throw MapFormatError("corrupt map data: a cell names an unknown cluster");
+  for (const auto& e : snap.live)
+    if (clusters.cluster(e.id).members.empty()) throw MapFormatError("corrupt map data: a cluster without members");
+}
+
+// The end of the data block: node count, checksum, end marker.
+void checkMapTrailer(std::istream& s, detail::BinaryReader& r, uint64_t nodes) {
+  const uint64_t stored_nodes = r.get<uint64_t>("node count");
+  const uint32_t computed_crc = r.crc();
+  uint32_t stored_crc = 0;
+  s.read(reinterpret_cast<char*>(&stored_crc), sizeof(stored_crc));
+  char trailer[sizeof(kTrailer)];
+  s.read(trailer, sizeof(trailer));
+  if (s.gcount() != static_cast<std::streamsize>(sizeof(trailer)))
+    throw MapFormatError("truncated map data (no end marker)");
+  if (stored_nodes != nodes) throw MapFormatError("corrupt map data: node count mismatch");
+  if (stored_crc != computed_crc) throw MapFormatError("corrupt map data: checksum mismatch");
+  if (std::memcmp(trailer, kTrailer, sizeof(kTrailer)) != 0) throw MapFormatError("corrupt map data: bad end marker");
+}
+
+
 }  // namespace
 
 // ---- writing -------------------------------------------------------------------
@@ -209,45 +303,9 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
     if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
       throw MapFormatError("not a ClusteredNdtOcTree data block (bad magic)");
     detail::BinaryReader r(s);
-    const uint32_t version = r.get<uint32_t>("format version");
-    if (version != kFormatVersion)
-      throw MapFormatError("map format version " + std::to_string(version) +
-                           " is not supported (this build reads version " +
-                           std::to_string(kFormatVersion) + ")");
-    const double res = r.get<double>("resolution");
-    if (!(res > 0.0) || !std::isfinite(res)) throw MapFormatError("corrupt map header: resolution");
-    const uint8_t mode = r.get<uint8_t>("update mode");
-    if (mode > static_cast<uint8_t>(UpdateMode::ClusteredNdtOm))
-      throw MapFormatError("corrupt map header: unknown update mode");
-    float octomap_params[5];
-    for (float& p : octomap_params) {
-      p = r.get<float>("OctoMap parameters");
-      if (!std::isfinite(p)) throw MapFormatError("corrupt map header: OctoMap parameters");
-    }
-    NdtSensorModel model = readSensorModel(r);
-    ClusteringSettings clustering = readClustering(r);
+    const MapHeader h = readMapHeader(r);
     try {
-      model.validate();
-      clustering.validate();
-    } catch (const std::invalid_argument& e) {
-      throw MapFormatError(std::string("corrupt map header: ") + e.what());
-    }
-    const uint64_t scans = r.get<uint64_t>("scan count");
-    ClusterIndex::Snapshot snap;
-    snap.id_capacity = r.get<uint32_t>("cluster ids");
-    const uint32_t live = r.get<uint32_t>("cluster ids");
-    if (snap.id_capacity < 1 || live >= snap.id_capacity)
-      throw MapFormatError("corrupt map header: cluster ids");
-    snap.live.reserve(std::min<uint32_t>(live, 1u << 16));  // the data itself bounds the rest
-    for (uint32_t i = 0; i < live; ++i) {
-      ClusterIndex::Snapshot::Entry e{};
-      e.id = r.get<uint32_t>("cluster ids");
-      e.label = r.get<uint16_t>("cluster ids");
-      e.instance = r.get<uint16_t>("cluster ids");
-      snap.live.push_back(e);
-    }
-    try {
-      clusters_.restore(snap);
+      clusters_.restore(h.clusters);
     } catch (const std::invalid_argument& e) {
       throw MapFormatError(std::string("corrupt map header: ") + e.what());
     }
@@ -256,57 +314,24 @@ std::istream& ClusteredNdtOcTree::readData(std::istream& s) {
     uint64_t nodes = 0;
     if (has_root) {
       this->root = new ClusteredNdtOcTreeNode();
-      std::function<void(ClusteredNdtOcTreeNode*, unsigned)> readRecurs =
-          [&](ClusteredNdtOcTreeNode* node, unsigned depth) {
-            detail::readNodeData(r, *node);
-            ++nodes;
-            if (node->hasPayload() && depth != this->tree_depth)
-              throw MapFormatError("corrupt map data: cell payload on an inner node");
-            const uint8_t children = r.get<uint8_t>("child mask");
-            if (children != 0 && depth == this->tree_depth)
-              throw MapFormatError("corrupt map data: children below the leaf level");
-            for (unsigned i = 0; i < 8; ++i)
-              if (children & (1u << i)) readRecurs(this->createNodeChild(node, i), depth + 1);
-          };
-      readRecurs(this->root, 0);
+      readNodes(r, *this, this->root, 0, this->tree_depth, nodes);
     }
-    const uint64_t stored_nodes = r.get<uint64_t>("node count");
-    const uint32_t computed_crc = r.crc();
-    uint32_t stored_crc = 0;
-    s.read(reinterpret_cast<char*>(&stored_crc), sizeof(stored_crc));
-    char trailer[sizeof(kTrailer)];
-    s.read(trailer, sizeof(trailer));
-    if (s.gcount() != static_cast<std::streamsize>(sizeof(trailer)))
-      throw MapFormatError("truncated map data (no end marker)");
-    if (stored_nodes != nodes) throw MapFormatError("corrupt map data: node count mismatch");
-    if (stored_crc != computed_crc) throw MapFormatError("corrupt map data: checksum mismatch");
-    if (std::memcmp(trailer, kTrailer, sizeof(kTrailer)) != 0)
-      throw MapFormatError("corrupt map data: bad end marker");
+    checkMapTrailer(s, r, nodes);
 
-    this->setResolution(res);
-    mode_ = static_cast<UpdateMode>(mode);
-    this->clamping_thres_min = octomap_params[0];
-    this->clamping_thres_max = octomap_params[1];
-    this->prob_hit_log = octomap_params[2];
-    this->prob_miss_log = octomap_params[3];
-    this->occ_prob_thres_log = octomap_params[4];
-    sensor_model_ = model;
-    clustering_ = clustering;
-    scan_count_ = scans;
+    this->setResolution(h.resolution);
+    mode_ = static_cast<UpdateMode>(h.mode);
+    this->clamping_thres_min = h.octomap_params[0];
+    this->clamping_thres_max = h.octomap_params[1];
+    this->prob_hit_log = h.octomap_params[2];
+    this->prob_miss_log = h.octomap_params[3];
+    this->occ_prob_thres_log = h.octomap_params[4];
+    sensor_model_ = h.model;
+    clustering_ = h.clustering;
+    scan_count_ = h.scans;
     this->tree_size = static_cast<size_t>(nodes);
     this->size_changed = true;
     rebuildIndices();
-    // Every cluster id a cell names must be a live cluster of the header.
-    bool clusters_ok = true;
-    internals_->cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
-      NdtCell& cell = *node->payload();
-      if (cell.cluster != 0 && !clusters_.isLive(cell.cluster)) clusters_ok = false;
-      detail::refreshCellGaussian(sensor_model_, cell);
-    });
-    if (!clusters_ok) throw MapFormatError("corrupt map data: a cell names an unknown cluster");
-    for (const auto& e : snap.live)
-      if (clusters_.cluster(e.id).members.empty())
-        throw MapFormatError("corrupt map data: a cluster without members");
+    refreshCellsAndCheckClusters(internals_->cells, clusters_, h.clusters, sensor_model_);
     factory_shell_ = false;
   } catch (const MapFormatError&) {
     clear();
@@ -391,96 +416,115 @@ void ClusteredNdtOcTree::thresholdAndPruneForBinary() {
   this->prune();  // isNodeCollapsible keeps every payload cell
 }
 
-bool ClusteredNdtOcTree::writePrunedBinary(std::ostream& s) const {
-  // OcTree::writeBinary runs toMaxLikelihood() and prune() on the live tree,
-  // then writes it. This writes the same bytes from a read-only walk:
-  // prune() collapses, for depth = 15 down to 1, every node whose eight
-  // children are leaves of equal value, and stops at the first depth where it
-  // collapsed nothing. After toMaxLikelihood leaves differ only in their
-  // occupancy, so a node collapses iff its children are (now) leaves with
-  // the same occupancy.
-  const unsigned max_depth = this->tree_depth;
-  std::unordered_map<const ClusteredNdtOcTreeNode*, bool> collapses;  // node -> its occupancy
-  std::vector<size_t> collapsed_at(max_depth + 1, 0);
+namespace {
+
+// OcTree::writeBinary runs toMaxLikelihood() and prune() on the live tree,
+// then writes it. This writes the same bytes from a read-only walk: prune()
+// collapses, for depth = 15 down to 1, every node whose eight children are
+// leaves of equal value, and stops at the first depth where it collapsed
+// nothing. After toMaxLikelihood leaves differ only in their occupancy, so
+// a node collapses iff its children are (now) leaves with the same
+// occupancy.
+class VirtuallyPrunedTree {
+ public:
+  explicit VirtuallyPrunedTree(const ClusteredNdtOcTree& tree)
+      : tree_(tree), collapsed_at_(tree.getTreeDepth() + 1, 0) {
+    const ClusteredNdtOcTreeNode* root = tree.getRoot();
+    if (!root) return;
+    evaluate(root, 0);
+    for (unsigned d = tree.getTreeDepth() - 1; d > 0; --d)
+      if (collapsed_at_[d] == 0) {
+        stop_depth_ = d;
+        break;
+      }
+  }
+
+  /// Nodes of the pruned tree below and including `node`.
+  size_t count(const ClusteredNdtOcTreeNode* node, unsigned depth) const {
+    size_t n = 1;
+    bool occupied = false;
+    if (isLeaf(node, depth, occupied)) return n;
+    for (unsigned i = 0; i < 8; ++i)
+      if (tree_.nodeChildExists(node, i)) n += count(tree_.getNodeChild(node, i), depth + 1);
+    return n;
+  }
+
+  /// OctoMap's binary stream of the pruned tree below `node`.
+  void write(std::ostream& s, const ClusteredNdtOcTreeNode* node, unsigned depth) const {
+    uint8_t bits[2] = {0, 0};
+    for (unsigned i = 0; i < 8; ++i) {
+      if (!tree_.nodeChildExists(node, i)) continue;
+      bool occupied = false;
+      const bool leaf = isLeaf(tree_.getNodeChild(node, i), depth + 1, occupied);
+      // OctoMap's 2-bit child codes: 11 inner, 01 occupied leaf, 10 free leaf
+      // (bit i*2 first), in two bytes for children 0-3 and 4-7.
+      const unsigned b = (i % 4) * 2;
+      uint8_t& byte = bits[i / 4];
+      if (!leaf)
+        byte |= static_cast<uint8_t>(3u << b);
+      else if (occupied)
+        byte |= static_cast<uint8_t>(2u << b);
+      else
+        byte |= static_cast<uint8_t>(1u << b);
+    }
+    s.write(reinterpret_cast<const char*>(bits), 2);
+    for (unsigned i = 0; i < 8; ++i) {
+      if (!tree_.nodeChildExists(node, i)) continue;
+      bool occupied = false;
+      const ClusteredNdtOcTreeNode* child = tree_.getNodeChild(node, i);
+      if (!isLeaf(child, depth + 1, occupied)) write(s, child, depth + 1);
+    }
+  }
+
+ private:
   // Returns 0 free leaf, 1 occupied leaf, 2 inner (after virtual pruning).
-  std::function<int(const ClusteredNdtOcTreeNode*, unsigned)> evaluate =
-      [&](const ClusteredNdtOcTreeNode* node, unsigned depth) -> int {
-    if (!this->nodeHasChildren(node)) return this->isNodeOccupied(node) ? 1 : 0;
+  int evaluate(const ClusteredNdtOcTreeNode* node, unsigned depth) {
+    if (!tree_.nodeHasChildren(node)) return tree_.isNodeOccupied(node) ? 1 : 0;
     int state = -1;
     bool uniform = true;
     for (unsigned i = 0; i < 8; ++i) {
-      if (!this->nodeChildExists(node, i)) {
+      if (!tree_.nodeChildExists(node, i)) {
         uniform = false;
         continue;
       }
-      const int c = evaluate(this->getNodeChild(node, i), depth + 1);
+      const int c = evaluate(tree_.getNodeChild(node, i), depth + 1);
       if (c == 2 || (state >= 0 && c != state)) uniform = false;
       state = c;
     }
     if (uniform && depth > 0) {
-      collapses[node] = state == 1;
-      ++collapsed_at[depth];
+      collapses_[node] = state == 1;
+      ++collapsed_at_[depth];
       return state;
     }
     return 2;
-  };
-  if (this->root) evaluate(this->root, 0);
-  unsigned stop_depth = 0;  // prune() stops at the first depth it collapses nothing
-  for (unsigned d = max_depth - 1; d > 0; --d)
-    if (collapsed_at[d] == 0) {
-      stop_depth = d;
-      break;
-    }
-  auto virtualLeaf = [&](const ClusteredNdtOcTreeNode* node, unsigned depth, bool& occupied) {
-    if (!this->nodeHasChildren(node)) {
-      occupied = this->isNodeOccupied(node);
+  }
+
+  bool isLeaf(const ClusteredNdtOcTreeNode* node, unsigned depth, bool& occupied) const {
+    if (!tree_.nodeHasChildren(node)) {
+      occupied = tree_.isNodeOccupied(node);
       return true;
     }
-    auto it = collapses.find(node);
-    if (it == collapses.end() || depth <= stop_depth) return false;
+    auto it = collapses_.find(node);
+    if (it == collapses_.end() || depth <= stop_depth_) return false;
     occupied = it->second;
     return true;
-  };
-  std::function<void(const ClusteredNdtOcTreeNode*, unsigned)> writeRecurs =
-      [&](const ClusteredNdtOcTreeNode* node, unsigned depth) {
-        uint8_t bits[2] = {0, 0};
-        for (unsigned i = 0; i < 8; ++i) {
-          if (!this->nodeChildExists(node, i)) continue;
-          bool occupied = false;
-          const bool leaf = virtualLeaf(this->getNodeChild(node, i), depth + 1, occupied);
-          // OctoMap's 2-bit child codes: 11 inner, 01 occupied leaf, 10 free leaf
-          // (bit i*2 first), in two bytes for children 0-3 and 4-7.
-          const unsigned b = (i % 4) * 2;
-          uint8_t& byte = bits[i / 4];
-          if (!leaf)
-            byte |= static_cast<uint8_t>(3u << b);
-          else if (occupied)
-            byte |= static_cast<uint8_t>(2u << b);
-          else
-            byte |= static_cast<uint8_t>(1u << b);
-        }
-        s.write(reinterpret_cast<const char*>(bits), 2);
-        for (unsigned i = 0; i < 8; ++i) {
-          if (!this->nodeChildExists(node, i)) continue;
-          bool occupied = false;
-          const ClusteredNdtOcTreeNode* child = this->getNodeChild(node, i);
-          if (!virtualLeaf(child, depth + 1, occupied)) writeRecurs(child, depth + 1);
-        }
-      };
+  }
+
+  const ClusteredNdtOcTree& tree_;
+  std::unordered_map<const ClusteredNdtOcTreeNode*, bool> collapses_;  // node -> its occupancy
+  std::vector<size_t> collapsed_at_;
+  unsigned stop_depth_ = 0;  // prune() stops at the first depth it collapses nothing
+};
+
+}  // namespace
+
+bool ClusteredNdtOcTree::writePrunedBinary(std::ostream& s) const {
+  const VirtuallyPrunedTree pruned(*this);
   // The header OctoMap's writeBinary writes, with the node count of the
   // pruned tree it would have written.
-  size_t pruned_size = 0;
-  std::function<void(const ClusteredNdtOcTreeNode*, unsigned)> countRecurs =
-      [&](const ClusteredNdtOcTreeNode* node, unsigned depth) {
-        ++pruned_size;
-        bool occupied = false;
-        if (virtualLeaf(node, depth, occupied)) return;
-        for (unsigned i = 0; i < 8; ++i)
-          if (this->nodeChildExists(node, i)) countRecurs(this->getNodeChild(node, i), depth + 1);
-      };
-  if (this->root) countRecurs(this->root, 0);
+  const size_t pruned_size = this->root ? pruned.count(this->root, 0) : 0;
   detail::writeOctoMapHeader(s, true, "OcTree", pruned_size, this->getResolution());
-  if (this->root) writeRecurs(this->root, 0);
+  if (this->root) pruned.write(s, this->root, 0);
   return s.good();
 }
 
