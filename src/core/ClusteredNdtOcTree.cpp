@@ -10,6 +10,7 @@
 
 #include "NdtUpdate.h"
 #include "RangeLimits.h"
+#include "SettingsFields.h"
 #include "TreeInternals.h"
 #include "cndt_octomap/RegisterTreeTypes.h"
 
@@ -279,24 +280,11 @@ bool ClusteredNdtOcTree::isNodeCollapsible(const ClusteredNdtOcTreeNode* node) c
 namespace {
 
 bool sameSensorModel(const NdtSensorModel& a, const NdtSensorModel& b) {
-  return a.eta == b.eta && a.prob_hit == b.prob_hit && a.prob_miss == b.prob_miss &&
-         a.sensor_noise_m == b.sensor_noise_m && a.clamp_max_log_odds == b.clamp_max_log_odds &&
-         a.clamp_min_log_odds == b.clamp_min_log_odds && a.max_point_count == b.max_point_count &&
-         a.min_points_for_gaussian == b.min_points_for_gaussian &&
-         a.eigenvalue_ratio == b.eigenvalue_ratio && a.min_range_m == b.min_range_m &&
-         a.max_range_m == b.max_range_m && a.decisive_likelihood == b.decisive_likelihood &&
-         a.min_pass_probability == b.min_pass_probability &&
-         a.judge_new_cells_by_scan_gaussian == b.judge_new_cells_by_scan_gaussian &&
-         a.decisive_needs_free_evidence == b.decisive_needs_free_evidence;
+  return detail::sameFields(a, b, detail::kSensorModelFields);
 }
 
 bool sameClustering(const ClusteringSettings& a, const ClusteringSettings& b) {
-  return a.enabled == b.enabled && a.clusterable_classes == b.clusterable_classes &&
-         a.instance_aware == b.instance_aware && a.w_own == b.w_own && a.w_cluster == b.w_cluster &&
-         a.membership_test == b.membership_test && a.membership_prior == b.membership_prior &&
-         a.leave_threshold == b.leave_threshold && a.evidence_decay == b.evidence_decay &&
-         a.share_decisive_only == b.share_decisive_only && a.keep_ghosts == b.keep_ghosts &&
-         a.eject_new_occupant == b.eject_new_occupant;
+  return detail::sameFields(a, b, detail::kClusteringFields);
 }
 
 bool sameClusters(const ClusterIndex& a, const ClusterIndex& b) {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 #if defined(__has_feature)
@@ -31,6 +32,7 @@
 #include "BinaryStream.h"
 #include "CellGaussian.h"
 #include "CellSerialization.h"
+#include "SettingsFields.h"
 #include "NdtUpdate.h"
 #include "OctoMapHeader.h"
 #include "TreeInternals.h"
@@ -45,91 +47,63 @@ constexpr char kMagic[8] = {'C', 'N', 'D', 'T', 'O', 'M', '\r', '\n'};
 constexpr char kTrailer[4] = {'E', 'N', 'D', '\n'};
 constexpr uint32_t kFormatVersion = 1;
 
-void writeSettings(detail::BinaryWriter& w, const NdtSensorModel& m) {
-  w.put(m.eta);
-  w.put(m.prob_hit);
-  w.put(m.prob_miss);
-  w.put(m.sensor_noise_m);
-  w.put(m.clamp_max_log_odds);
-  w.put(m.clamp_min_log_odds);
-  w.put(m.max_point_count);
-  w.put(m.min_points_for_gaussian);
-  w.put(m.eigenvalue_ratio);
-  w.put(m.min_range_m);
-  w.put(m.max_range_m);
-  w.put(m.decisive_likelihood);
-  w.put(m.min_pass_probability);
-  w.put(static_cast<uint8_t>(m.judge_new_cells_by_scan_gaussian));
-  w.put(static_cast<uint8_t>(m.decisive_needs_free_evidence));
-}
-
-NdtSensorModel readSensorModel(detail::BinaryReader& r) {
-  NdtSensorModel m;
-  m.eta = r.get<double>("sensor model");
-  m.prob_hit = r.get<double>("sensor model");
-  m.prob_miss = r.get<double>("sensor model");
-  m.sensor_noise_m = r.get<double>("sensor model");
-  m.clamp_max_log_odds = r.get<double>("sensor model");
-  m.clamp_min_log_odds = r.get<double>("sensor model");
-  m.max_point_count = r.get<double>("sensor model");
-  m.min_points_for_gaussian = r.get<uint32_t>("sensor model");
-  m.eigenvalue_ratio = r.get<double>("sensor model");
-  m.min_range_m = r.get<double>("sensor model");
-  m.max_range_m = r.get<double>("sensor model");
-  m.decisive_likelihood = r.get<double>("sensor model");
-  m.min_pass_probability = r.get<double>("sensor model");
-  const uint8_t judge = r.get<uint8_t>("sensor model");
-  if (judge > 1) throw MapFormatError("corrupt map header: sensor model flag");
-  m.judge_new_cells_by_scan_gaussian = judge == 1;
-  const uint8_t decisive = r.get<uint8_t>("sensor model");
-  if (decisive > 1) throw MapFormatError("corrupt map header: sensor model flag");
-  m.decisive_needs_free_evidence = decisive == 1;
-  return m;
-}
-
-void writeSettings(detail::BinaryWriter& w, const ClusteringSettings& c) {
-  w.put(static_cast<uint8_t>(c.enabled));
-  w.put(static_cast<uint32_t>(c.clusterable_classes.size()));
-  for (uint16_t id : c.clusterable_classes) w.put(id);
-  w.put(static_cast<uint8_t>(c.instance_aware));
-  w.put(c.w_own);
-  w.put(c.w_cluster);
-  w.put(static_cast<uint8_t>(c.membership_test));
-  w.put(c.membership_prior);
-  w.put(c.leave_threshold);
-  w.put(c.evidence_decay);
-  w.put(static_cast<uint8_t>(c.share_decisive_only));
-  w.put(static_cast<uint8_t>(c.keep_ghosts));
-  w.put(static_cast<uint8_t>(c.eject_new_occupant));
-}
-
 bool readBool(detail::BinaryReader& r, const char* what) {
   const uint8_t v = r.get<uint8_t>(what);
   if (v > 1) throw MapFormatError(std::string("corrupt map header: invalid ") + what);
   return v == 1;
 }
 
+// How each type of settings field is stored: flags and enums as one byte,
+// lists as a count and their entries, numbers as themselves.
+template <typename T>
+void putField(detail::BinaryWriter& w, const T& v) {
+  if constexpr (std::is_same_v<T, bool> || std::is_enum_v<T>) {
+    w.put(static_cast<uint8_t>(v));
+  } else if constexpr (std::is_same_v<T, std::vector<uint16_t>>) {
+    w.put(static_cast<uint32_t>(v.size()));
+    for (uint16_t id : v) w.put(id);
+  } else {
+    w.put(v);
+  }
+}
+
+template <typename T>
+void getField(detail::BinaryReader& r, const char* what, T& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    v = readBool(r, what);
+  } else if constexpr (std::is_same_v<T, MembershipTest>) {
+    const uint8_t test = r.get<uint8_t>(what);
+    if (test > static_cast<uint8_t>(MembershipTest::ChiSquareDensity))
+      throw MapFormatError("corrupt map header: unknown membership test");
+    v = static_cast<MembershipTest>(test);
+  } else if constexpr (std::is_same_v<T, std::vector<uint16_t>>) {
+    const uint32_t n = r.get<uint32_t>(what);
+    if (n > 65536) throw MapFormatError("corrupt map header: too many clusterable classes");
+    v.resize(n);
+    for (auto& id : v) id = r.get<uint16_t>(what);
+  } else {
+    v = r.get<T>(what);
+  }
+}
+
+template <typename S, typename Fields>
+void writeSettings(detail::BinaryWriter& w, const S& settings, const Fields& fields) {
+  detail::forEachField(fields, [&](const auto& f) { putField(w, settings.*(f.member)); });
+}
+
+template <typename S, typename Fields>
+S readSettings(detail::BinaryReader& r, const Fields& fields) {
+  S settings;
+  detail::forEachField(fields, [&](const auto& f) { getField(r, f.what, settings.*(f.member)); });
+  return settings;
+}
+
+NdtSensorModel readSensorModel(detail::BinaryReader& r) {
+  return readSettings<NdtSensorModel>(r, detail::kSensorModelFields);
+}
+
 ClusteringSettings readClustering(detail::BinaryReader& r) {
-  ClusteringSettings c;
-  c.enabled = readBool(r, "clustering flag");
-  const uint32_t n = r.get<uint32_t>("clusterable classes");
-  if (n > 65536) throw MapFormatError("corrupt map header: too many clusterable classes");
-  c.clusterable_classes.resize(n);
-  for (auto& id : c.clusterable_classes) id = r.get<uint16_t>("clusterable classes");
-  c.instance_aware = readBool(r, "instance-aware flag");
-  c.w_own = r.get<double>("clustering settings");
-  c.w_cluster = r.get<double>("clustering settings");
-  const uint8_t test = r.get<uint8_t>("membership test");
-  if (test > static_cast<uint8_t>(MembershipTest::ChiSquareDensity))
-    throw MapFormatError("corrupt map header: unknown membership test");
-  c.membership_test = static_cast<MembershipTest>(test);
-  c.membership_prior = r.get<double>("clustering settings");
-  c.leave_threshold = r.get<double>("clustering settings");
-  c.evidence_decay = r.get<double>("clustering settings");
-  c.share_decisive_only = readBool(r, "update rule flag");
-  c.keep_ghosts = readBool(r, "update rule flag");
-  c.eject_new_occupant = readBool(r, "update rule flag");
-  return c;
+  return readSettings<ClusteringSettings>(r, detail::kClusteringFields);
 }
 
 // Everything the data block holds before the nodes, checked.
@@ -241,8 +215,8 @@ std::ostream& ClusteredNdtOcTree::writeData(std::ostream& s) const {
   w.put(this->prob_hit_log);
   w.put(this->prob_miss_log);
   w.put(this->occ_prob_thres_log);
-  writeSettings(w, sensor_model_);
-  writeSettings(w, clustering_);
+  writeSettings(w, sensor_model_, detail::kSensorModelFields);
+  writeSettings(w, clustering_, detail::kClusteringFields);
   w.put(scan_count_);
   const ClusterIndex::Snapshot snap = clusters_.snapshot();
   w.put(snap.id_capacity);
