@@ -262,7 +262,6 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   }
 
   friend class NdtUpdate;
-  friend class ClusterUpdate;
   friend std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream&, const std::string&);
   void readOtStream(std::istream& in, const std::string& source);
   // OctoMap's formats (OctoMapFormats.cpp).

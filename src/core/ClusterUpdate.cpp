@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "TreeInternals.h"
 #include "UpdateTuning.h"
 #include "cndt_octomap/Membership.h"
 
@@ -14,24 +13,26 @@ inline double logit(double p) { return std::log(p / (1.0 - p)); }
 
 }  // namespace
 
-ClusterUpdate::ClusterUpdate(ClusteredNdtOcTree& tree, std::vector<CellUpdate>& updates, const LocalNdtGrid& grid,
-                             ScanUpdateStats& stats, ParallelFor parallel_for)
+ClusterUpdate::ClusterUpdate(const ClusteredNdtOcTree& tree, ClusterStepState state, std::vector<CellUpdate>& updates,
+                             const LocalNdtGrid& grid, ScanUpdateStats& stats, ParallelFor parallel_for)
     : tree_(tree),
+      state_(state),
+      clusters_(state.clusters),
       updates_(updates),
       grid_(grid),
       stats_(stats),
       parallel_for_(std::move(parallel_for)),
-      settings_(tree.clustering_) {}
+      settings_(tree.getClusteringSettings()) {}
 
 ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) const {
-  auto* const* node = tree_.internals_->cells.find(detail::packKey(key));
+  auto* const* node = state_.cells.find(detail::packKey(key));
   return node ? *node : nullptr;
 }
 
 size_t ClusterUpdate::updatePartCount() const {
-  return tree_.threads_ <= 1 || updates_.size() < tuning::kSerialUpdates
+  return tree_.getThreadCount() <= 1 || updates_.size() < tuning::kSerialUpdates
              ? 1
-             : tuning::kPartsPerThread * tree_.threads_;
+             : tuning::kPartsPerThread * tree_.getThreadCount();
 }
 
 template <typename Keep>
@@ -65,11 +66,11 @@ double ClusterUpdate::matchingHitLogOdds(const LocalNdtCell& local,
   uint32_t points = 0;
   for (const auto& [label, n] : local.labels)
     if (settings_.sameObject(labelClass(label), labelInstance(label), c.label, c.instance)) points += n;
-  return points * logit(tree_.sensor_model_.prob_hit);
+  return points * logit(tree_.getSensorModel().prob_hit);
 }
 
 void ClusterUpdate::leaveCluster(NdtCell& cell, const octomap::OcTreeKey& key, uint32_t root) {
-  tree_.clusters_.removeMember(root, key);
+  clusters_.removeMember(root, key);
   cell.cluster = 0;
   cell.membership = 0.0f;
   changed_roots_.push_back(root);
@@ -81,7 +82,7 @@ void ClusterUpdate::updateMemberships() {
 }
 
 void ClusterUpdate::collectMembers() {
-  ClusterIndex& clusters = tree_.clusters_;
+  ClusterIndex& clusters = clusters_;
   std::vector<CellUpdate>& updates = updates_;
   std::vector<MemberScratch>& members = members_;
 
@@ -171,7 +172,7 @@ void ClusterUpdate::updateDeltas() {
 }
 
 void ClusterUpdate::shareEvidence() {
-  ClusterIndex& clusters = tree_.clusters_;
+  ClusterIndex& clusters = clusters_;
   std::vector<CellUpdate>& updates = updates_;
   const std::vector<MemberScratch>& members = members_;
   for (const MemberScratch& m : members) {
@@ -188,8 +189,8 @@ void ClusterUpdate::shareEvidence() {
     updates[m.update].shared_log_odds =
         static_cast<float>(settings_.w_cluster * m.delta * (t.sigma - m.delta * m.S));
   }
-  const uint64_t scan = tree_.scan_count_;
-  std::vector<CellUpdate>& via_cluster = tree_.internals_->via_cluster_scratch;
+  const uint64_t scan = tree_.scanCount();
+  std::vector<CellUpdate>& via_cluster = state_.via_cluster_scratch;
   via_cluster.clear();
   for (const Touched& t : touched_) {
     ClusterIndex::Cluster& c = clusters.cluster(t.root);
@@ -216,13 +217,13 @@ void ClusterUpdate::shareEvidence() {
   // (merging them in would copy the whole update list for a few cells).
   std::sort(via_cluster.begin(), via_cluster.end(),
             [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
-  tree_.internals_->via_cluster_updates.swap(via_cluster);
+  state_.via_cluster_updates.swap(via_cluster);
 }
 
 void ClusterUpdate::clearVacatedClusters() {
   // Rule 2's other half: a cluster without an occupied member is gone, and
   // its ghosts with it.
-  ClusterIndex& clusters = tree_.clusters_;
+  ClusterIndex& clusters = clusters_;
   std::vector<uint32_t> roots;
   for (const Touched& t : touched_) roots.push_back(t.root);
   roots.insert(roots.end(), changed_roots_.begin(), changed_roots_.end());
@@ -243,7 +244,7 @@ void ClusterUpdate::clearVacatedClusters() {
     const std::vector<octomap::OcTreeKey> ghosts = c.members;
     for (const octomap::OcTreeKey& key : ghosts) {
       ClusteredNdtOcTreeNode* node = cellAt(key);
-      if (node && !tree_.isNodeOccupied(node)) NdtUpdate::forgetCell(tree_, key);
+      if (node && !tree_.isNodeOccupied(node)) detail::forgetCell(state_.cells, clusters_, key);
     }
     if (clusters.isLive(root) && clusters.cluster(root).members.empty()) clusters.release(root);
   }
@@ -259,7 +260,7 @@ void ClusterUpdate::growClusters() {
   for (const GrowthPart& part : parts)
     for (const GrowthSeed& seed : part.seeds) growFrom(seed, part, grown);
   // Canonical ids: every cell names its root.
-  ClusterIndex& clusters = tree_.clusters_;
+  ClusterIndex& clusters = clusters_;
   for (uint32_t& id : grown) id = clusters.find(id);
   std::sort(grown.begin(), grown.end());
   grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
@@ -315,7 +316,7 @@ std::vector<ClusterUpdate::GrowthPart> ClusterUpdate::findGrowthSeeds() {
 }
 
 void ClusterUpdate::growFrom(const GrowthSeed& seed, const GrowthPart& part, std::vector<uint32_t>& grown) {
-  ClusterIndex& clusters = tree_.clusters_;
+  ClusterIndex& clusters = clusters_;
   NdtCell& cell = *seed.node->payload();
   uint32_t root;
   if (cell.cluster == 0) {

@@ -28,13 +28,24 @@
 
 namespace cndt {
 
+/// The tree's state the cluster step changes, passed to it explicitly.
+struct ClusterStepState {
+  ClusterIndex& clusters;
+  detail::CellIndex& cells;
+  /// Out: members updated only through their cluster, sorted by Morton
+  /// code (written after the scan's own updates).
+  std::vector<CellUpdate>& via_cluster_updates;
+  std::vector<CellUpdate>& via_cluster_scratch;
+};
+
 class ClusterUpdate {
  public:
-  /// The step works on the tree, the scan's sorted updates (which it
-  /// amends) and its local grid; it counts into `stats` and runs its
-  /// parallel scans through `parallel_for`.
-  ClusterUpdate(ClusteredNdtOcTree& tree, std::vector<CellUpdate>& updates, const LocalNdtGrid& grid,
-                ScanUpdateStats& stats, ParallelFor parallel_for);
+  /// The step reads the tree through its public interface and changes only
+  /// what `state` reaches (the clusters, the payload cells through the cell
+  /// index) and the scan's sorted updates; it counts into `stats` and runs
+  /// its parallel scans through `parallel_for`.
+  ClusterUpdate(const ClusteredNdtOcTree& tree, ClusterStepState state, std::vector<CellUpdate>& updates,
+                const LocalNdtGrid& grid, ScanUpdateStats& stats, ParallelFor parallel_for);
   /// Step 4a, before the write: rule 3, the evidence counts o, e of the
   /// members the scan touched, their memberships delta (leaving below the
   /// threshold) and the S_i each one shares.
@@ -99,7 +110,9 @@ class ClusterUpdate {
   void growFrom(const GrowthSeed& seed, const GrowthPart& part, std::vector<uint32_t>& grown);
   ClusteredNdtOcTreeNode* cellAt(const octomap::OcTreeKey& key) const;
 
-  ClusteredNdtOcTree& tree_;
+  const ClusteredNdtOcTree& tree_;
+  ClusterStepState state_;
+  ClusterIndex& clusters_;
   std::vector<CellUpdate>& updates_;
   const LocalNdtGrid& grid_;
   ScanUpdateStats& stats_;

@@ -183,7 +183,7 @@ bool ClusteredNdtOcTree::deleteNode(const octomap::OcTreeKey& key, unsigned int 
   std::vector<octomap::OcTreeKey> doomed;
   for (auto it = this->begin_leafs_bbx(min_key, max_key), end = this->end_leafs_bbx(); it != end; ++it)
     if (it->hasPayload()) doomed.push_back(it.getKey());
-  for (const auto& k : doomed) NdtUpdate::forgetCell(*this, k);
+  for (const auto& k : doomed) detail::forgetCell(internals_->cells, clusters_, k);
   deleteNodeRecursive(this->root, 0, depth, key);
   return true;
 }
@@ -254,7 +254,7 @@ void ClusteredNdtOcTree::deleteNodeChild(ClusteredNdtOcTreeNode* node, unsigned 
     internals_->cells.forEach([&](uint64_t packed, ClusteredNdtOcTreeNode* n) {
       if (std::binary_search(doomed.begin(), doomed.end(), n)) keys.push_back(detail::unpackKey(packed));
     });
-    for (const auto& k : keys) NdtUpdate::forgetCell(*this, k);
+    for (const auto& k : keys) detail::forgetCell(internals_->cells, clusters_, k);
   }
   // OcTreeBaseImpl's deleteNodeChild frees the child alone: its own children
   // would be leaked (and trip ~OcTreeDataNode's assertion). Free them first.

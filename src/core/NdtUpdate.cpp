@@ -393,21 +393,6 @@ void NdtUpdate::refreshAllGaussians(ClusteredNdtOcTree& tree) {
   });
 }
 
-void NdtUpdate::forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key) {
-  const uint64_t packed = detail::packKey(key);
-  auto* const* found = tree.internals_->cells.find(packed);
-  if (!found) return;
-  ClusteredNdtOcTreeNode* node = *found;
-  if (NdtCell* cell = node->payload(); cell && cell->cluster != 0) {
-    ClusterIndex& clusters = tree.clusters_;
-    const uint32_t root = clusters.find(cell->cluster);
-    clusters.removeMember(root, key);
-    if (clusters.cluster(root).members.empty()) clusters.release(root);
-  }
-  node->clearPayload();
-  tree.internals_->cells.erase(packed);
-}
-
 void NdtUpdate::mergeHit(NdtCell& cell, const LocalNdtCell& local) const {
   const NdtSensorModel& model = tree_.sensor_model_;
   const double old_count = cell.moments.count;
@@ -607,11 +592,7 @@ void NdtUpdate::applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& gri
     for (const auto& [packed, node] : r.new_cells) cells[packed] = node;
     for (const auto& [packed, cluster] : r.cleared_cells) {
       cells.erase(packed);
-      if (cluster == 0) continue;
-      ClusterIndex& clusters = tree_.clusters_;
-      const uint32_t root = clusters.find(cluster);
-      clusters.removeMember(root, detail::unpackKey(packed));
-      if (clusters.cluster(root).members.empty()) clusters.release(root);
+      detail::leaveClusterOf(tree_.clusters_, cluster, detail::unpackKey(packed));
     }
   }
   tree_.size_changed = true;
@@ -664,7 +645,10 @@ void NdtUpdate::runSteps(const octomap::Pointcloud& points, const uint32_t* labe
   }
   ++tree_.scan_count_;
   const bool objects = clusteringActive(tree_);
-  ClusterUpdate clusters(tree_, updates_, grid, stats_,
+  ClusterUpdate clusters(tree_,
+                         {tree_.clusters_, tree_.internals_->cells, tree_.internals_->via_cluster_updates,
+                          tree_.internals_->via_cluster_scratch},
+                         updates_, grid, stats_,
                          [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); });
   if (objects) {
     detail::StageTimer t(stats_.seconds_clusters);

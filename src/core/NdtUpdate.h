@@ -19,6 +19,7 @@
 #include <octomap/OcTreeKey.h>
 
 #include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "CellIndex.h"
 #include "FlatKeyMap.h"
 #include "ScanBlockMap.h"
 #include "cndt_octomap/LocalNdtGrid.h"
@@ -120,9 +121,6 @@ class NdtUpdate {
 
   /// Recomputes every cell's regularised inverse covariance (settings changed).
   static void refreshAllGaussians(ClusteredNdtOcTree& tree);
-  /// Removes a payload cell from the cell index and its cluster and clears
-  /// its payload (the node itself stays).
-  static void forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key);
 
  private:
   enum class Clamp { Ndt, OctoMap };
