@@ -1,6 +1,6 @@
 #pragma once
 // ClusteredNdtOcTree: a drop-in replacement for octomap::OcTree that runs
-// OctoMap's own update, NDT-OM, or C-NDT-OM (DESIGN.md s.3-5).
+// OctoMap's own update, NDT-OM, or C-NDT-OM (docs/design.md).
 //
 // Code written against OcTree keeps working: iterators, search, castRay,
 // updateNode, insertPointCloud, isNodeOccupied, write/read, readBinary,
@@ -46,12 +46,12 @@ struct ScanUpdateStats {
   size_t updated_cells = 0;      ///< map cells whose log-odds changed
   size_t clusters_touched = 0;   ///< clusters that shared evidence in this scan
   size_t cluster_cells_updated = 0;  ///< members updated through their cluster
-  // Wall time of each step (s).
-  double seconds_local_grid = 0.0;  ///< 1. scan-local NDT grid
-  double seconds_rays = 0.0;        ///< 2-3. ray casting and evidence
-  double seconds_gather = 0.0;      ///< one update per touched cell, Morton order
+  // Wall time of each step of the update (s), numbered as in docs/design.md.
+  double seconds_local_grid = 0.0;  ///< 1. the scan's local NDT grid
+  double seconds_rays = 0.0;        ///< 2. ray casting and free evidence
+  double seconds_gather = 0.0;      ///< 3. one update per touched cell, Morton order
   double seconds_clusters = 0.0;    ///< 4 and 6. memberships, sharing, ghosts, growth
-  double seconds_apply = 0.0;       ///< 5. the tree walk
+  double seconds_apply = 0.0;       ///< 5. the write to the tree
   double seconds_total = 0.0;
 };
 
@@ -262,7 +262,6 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   }
 
   friend class NdtUpdate;
-  friend class ClusterUpdate;
   friend std::unique_ptr<ClusteredNdtOcTree> readClusteredNdtOcTree(std::istream&, const std::string&);
   void readOtStream(std::istream& in, const std::string& source);
   // OctoMap's formats (OctoMapFormats.cpp).
@@ -277,11 +276,6 @@ class ClusteredNdtOcTree : public octomap::OccupancyOcTreeBase<ClusteredNdtOcTre
   bool deleteNodeRecursive(ClusteredNdtOcTreeNode* node, unsigned depth, unsigned max_depth,
                            const octomap::OcTreeKey& key);
   void deleteChildren(ClusteredNdtOcTreeNode* node);
-  void insertNdtScan(const octomap::Pointcloud& points, const uint32_t* labels,
-                     const octomap::point3d& origin, double maxrange);
-  void insertOctoMapLabelledScan(const octomap::Pointcloud& points,
-                                 const std::vector<uint32_t>& labels,
-                                 const octomap::point3d& origin, double maxrange);
 
   UpdateMode mode_ = UpdateMode::ClusteredNdtOm;
   NdtSensorModel sensor_model_;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "TreeInternals.h"
+#include "UpdateTuning.h"
 #include "cndt_octomap/Membership.h"
 
 namespace cndt {
@@ -13,24 +13,34 @@ inline double logit(double p) { return std::log(p / (1.0 - p)); }
 
 }  // namespace
 
-ClusterUpdate::ClusterUpdate(NdtUpdate& update, const LocalNdtGrid& grid)
-    : update_(update), tree_(update.tree_), grid_(grid), settings_(update.tree_.clustering_) {}
+ClusterUpdate::ClusterUpdate(const ClusteredNdtOcTree& tree, ClusterStepState state, std::vector<CellUpdate>& updates,
+                             const LocalNdtGrid& grid, ScanUpdateStats& stats, ParallelFor parallel_for)
+    : tree_(tree),
+      state_(state),
+      clusters_(state.clusters),
+      updates_(updates),
+      grid_(grid),
+      stats_(stats),
+      parallel_for_(std::move(parallel_for)),
+      settings_(tree.getClusteringSettings()) {}
 
 ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) const {
-  auto* const* node = tree_.internals_->cells.find(detail::packKey(key));
+  auto* const* node = state_.cells.find(detail::packKey(key));
   return node ? *node : nullptr;
 }
 
 size_t ClusterUpdate::updatePartCount() const {
-  return tree_.threads_ <= 1 || update_.updates_.size() < 4096 ? 1 : 8 * tree_.threads_;
+  return tree_.getThreadCount() <= 1 || updates_.size() < tuning::kSerialUpdates
+             ? 1
+             : tuning::kPartsPerThread * tree_.getThreadCount();
 }
 
 template <typename Keep>
 std::vector<uint32_t> ClusterUpdate::selectUpdates(Keep keep) {
-  const size_t n = update_.updates_.size();
+  const size_t n = updates_.size();
   const size_t parts = updatePartCount();
   std::vector<std::vector<uint32_t>> found(parts);
-  update_.parallelFor(parts, 1, [&](size_t p) {
+  parallel_for_(parts, [&](size_t p) {
     for (size_t i = p * n / parts; i < (p + 1) * n / parts; ++i)
       if (keep(i)) found[p].push_back(static_cast<uint32_t>(i));
   });
@@ -48,33 +58,35 @@ size_t ClusterUpdate::touchedIndex(uint32_t root) {
 bool ClusterUpdate::matchesCluster(const LocalNdtCell& local, const ClusterIndex::Cluster& c) const {
   if (local.labels.empty()) return false;
   const uint32_t label = local.labels.front().first;  // this scan's majority
-  if (labelClass(label) != c.label) return false;
-  return !settings_.instance_aware || labelInstance(label) == c.instance;
+  return settings_.sameObject(labelClass(label), labelInstance(label), c.label, c.instance);
 }
 
 double ClusterUpdate::matchingHitLogOdds(const LocalNdtCell& local,
                                          const ClusterIndex::Cluster& c) const {
   uint32_t points = 0;
   for (const auto& [label, n] : local.labels)
-    if (labelClass(label) == c.label && (!settings_.instance_aware || labelInstance(label) == c.instance))
-      points += n;
-  return points * logit(tree_.sensor_model_.prob_hit);
+    if (settings_.sameObject(labelClass(label), labelInstance(label), c.label, c.instance)) points += n;
+  return points * logit(tree_.getSensorModel().prob_hit);
 }
 
 void ClusterUpdate::leaveCluster(NdtCell& cell, const octomap::OcTreeKey& key, uint32_t root) {
-  tree_.clusters_.removeMember(root, key);
+  clusters_.removeMember(root, key);
   cell.cluster = 0;
   cell.membership = 0.0f;
   changed_roots_.push_back(root);
 }
 
-void ClusterUpdate::shareEvidence() {
-  ClusterIndex& clusters = tree_.clusters_;
-  std::vector<CellUpdate>& updates = update_.updates_;
-  const double gamma = settings_.evidence_decay;
-  std::vector<MemberScratch> members;
+void ClusterUpdate::updateMemberships() {
+  collectMembers();
+  updateDeltas();
+}
 
-  // Observed members: rule 3, evidence counts, the S_i they share.
+void ClusterUpdate::collectMembers() {
+  ClusterIndex& clusters = clusters_;
+  std::vector<CellUpdate>& updates = updates_;
+  std::vector<MemberScratch>& members = members_;
+
+  // Members the scan touched: rule 3, evidence counts, the S_i they share.
   const std::vector<uint32_t> observed_members = selectUpdates([&](size_t i) {
     const NdtCell* cell = updates[i].node ? updates[i].node->payload() : nullptr;
     return cell && cell->cluster != 0;
@@ -96,26 +108,9 @@ void ClusterUpdate::shareEvidence() {
         continue;
       }
     }
-    MemberScratch m;
+    MemberScratch m = memberOf(u, *cell, c);
     m.update = i;
     m.touched = touchedIndex(root);
-    m.delta = cell->membership;
-    if (settings_.share_decisive_only)
-      m.S = (hit ? matchingHitLogOdds(grid_.cells[u.local_cell], c) : 0.0) + u.decisive_log_odds;
-    else
-      m.S = u.ownLogOdds();
-    if (hit) {
-      m.observed = true;
-      m.o = gamma * cell->hits + 1.0;
-      m.e = gamma * cell->passes;
-    } else if (u.decisive_rays > 0) {
-      m.observed = true;
-      m.o = gamma * cell->hits;
-      m.e = gamma * cell->passes + 1.0;
-    } else {
-      m.o = cell->hits;
-      m.e = cell->passes;
-    }
     u.counts_given = true;
     u.new_hits = static_cast<float>(m.o);
     u.new_passes = static_cast<float>(m.e);
@@ -126,10 +121,41 @@ void ClusterUpdate::shareEvidence() {
     }
     members.push_back(m);
   }
+}
 
+ClusterUpdate::MemberScratch ClusterUpdate::memberOf(const CellUpdate& u, const NdtCell& cell,
+                                                     const ClusterIndex::Cluster& c) const {
+  const double gamma = settings_.evidence_decay;
+  const bool hit = u.local_cell >= 0;
+  MemberScratch m;
+  m.delta = cell.membership;
+  // Rule 1: with share_decisive_only, S_i holds the hits of the cluster's
+  // object and the decisive passes only.
+  if (settings_.share_decisive_only)
+    m.S = (hit ? matchingHitLogOdds(grid_.cells[u.local_cell], c) : 0.0) + u.decisive_log_odds;
+  else
+    m.S = u.ownLogOdds();
+  // Recent evidence counts: a hit, or a decisive pass without a hit.
+  if (hit) {
+    m.observed = true;
+    m.o = gamma * cell.hits + 1.0;
+    m.e = gamma * cell.passes;
+  } else if (u.decisive_rays > 0) {
+    m.observed = true;
+    m.o = gamma * cell.hits;
+    m.e = gamma * cell.passes + 1.0;
+  } else {
+    m.o = cell.hits;
+    m.e = cell.passes;
+  }
+  return m;
+}
+
+void ClusterUpdate::updateDeltas() {
+  std::vector<CellUpdate>& updates = updates_;
   // Memberships against the cluster's other observed cells; below the
   // threshold a cell leaves (and shares nothing).
-  for (MemberScratch& m : members) {
+  for (MemberScratch& m : members_) {
     if (!m.observed) continue;
     const Touched& t = touched_[m.touched];
     const double O = std::max(0.0, t.O - m.delta * m.o);
@@ -143,6 +169,12 @@ void ClusterUpdate::shareEvidence() {
       m.touched = SIZE_MAX;
     }
   }
+}
+
+void ClusterUpdate::shareEvidence() {
+  ClusterIndex& clusters = clusters_;
+  std::vector<CellUpdate>& updates = updates_;
+  const std::vector<MemberScratch>& members = members_;
   for (const MemberScratch& m : members) {
     if (m.touched == SIZE_MAX || m.S == 0.0) continue;
     touched_[m.touched].sigma += m.delta * m.S;
@@ -157,44 +189,41 @@ void ClusterUpdate::shareEvidence() {
     updates[m.update].shared_log_odds =
         static_cast<float>(settings_.w_cluster * m.delta * (t.sigma - m.delta * m.S));
   }
-  const uint64_t scan = tree_.scan_count_;
-  std::vector<CellUpdate>& via_cluster = tree_.internals_->via_cluster_scratch;
+  const uint64_t scan = tree_.scanCount();
+  std::vector<CellUpdate>& via_cluster = state_.via_cluster_scratch;
   via_cluster.clear();
   for (const Touched& t : touched_) {
     ClusterIndex::Cluster& c = clusters.cluster(t.root);
     c.last_scan = scan;
-    c.observed_hits = static_cast<float>(t.O);
     c.observed_passes = static_cast<float>(t.E);
-    c.shared_log_odds = static_cast<float>(t.sigma);
     if (!t.any_shared) continue;
-    ++update_.stats_.clusters_touched;
+    ++stats_.clusters_touched;
     for (const octomap::OcTreeKey& key : c.members) {
-      if (update_.findUpdate(key)) continue;  // observed: done above
+      if (findCellUpdate(updates_, key)) continue;  // observed: done above
       ClusteredNdtOcTreeNode* node = cellAt(key);
       if (!node) continue;
       CellUpdate u;
       u.key = key;
       u.morton = mortonCode(key);
       u.node = node;
-      u.via_cluster_only = true;
       u.own_weight = static_cast<float>(settings_.w_own);
       u.shared_log_odds =
           static_cast<float>(settings_.w_cluster * node->payload()->membership * t.sigma);
       via_cluster.push_back(u);
-      ++update_.stats_.cluster_cells_updated;
+      ++stats_.cluster_cells_updated;
     }
   }
   // Applied after the scan's own updates, in a second walk of their own
   // (merging them in would copy the whole update list for a few cells).
   std::sort(via_cluster.begin(), via_cluster.end(),
             [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
-  tree_.internals_->via_cluster_updates.swap(via_cluster);
+  state_.via_cluster_updates.swap(via_cluster);
 }
 
 void ClusterUpdate::clearVacatedClusters() {
   // Rule 2's other half: a cluster without an occupied member is gone, and
   // its ghosts with it.
-  ClusterIndex& clusters = tree_.clusters_;
+  ClusterIndex& clusters = clusters_;
   std::vector<uint32_t> roots;
   for (const Touched& t : touched_) roots.push_back(t.root);
   roots.insert(roots.end(), changed_roots_.begin(), changed_roots_.end());
@@ -215,110 +244,23 @@ void ClusterUpdate::clearVacatedClusters() {
     const std::vector<octomap::OcTreeKey> ghosts = c.members;
     for (const octomap::OcTreeKey& key : ghosts) {
       ClusteredNdtOcTreeNode* node = cellAt(key);
-      if (node && !tree_.isNodeOccupied(node)) NdtUpdate::forgetCell(tree_, key);
+      if (node && !tree_.isNodeOccupied(node)) detail::forgetCell(state_.cells, clusters_, key);
     }
     if (clusters.isLive(root) && clusters.cluster(root).members.empty()) clusters.release(root);
   }
 }
 
+// What growth reads does not change while it runs (occupancy, labels, hits
+// of this scan), only cluster ids do: the cells that may grow and their
+// eligible neighbours are found on the tree's threads (findGrowthSeeds),
+// and the union-find work on them runs serially in Morton order.
 void ClusterUpdate::growClusters() {
-  ClusterIndex& clusters = tree_.clusters_;
-  const std::vector<CellUpdate>& updates = update_.updates_;
-  // What growth reads does not change while it runs (occupancy, labels,
-  // hits of this scan), only cluster ids do: the cells that may grow and
-  // their eligible neighbours are found on the tree's threads, and the
-  // union-find work on them runs serially in Morton order.
-  struct Neighbour {
-    octomap::OcTreeKey key;
-    ClusteredNdtOcTreeNode* node;
-    bool hit;  // hit in this scan
-  };
-  struct Seed {
-    ClusteredNdtOcTreeNode* node;
-    octomap::OcTreeKey key;
-    uint16_t cls, inst;
-    uint32_t first_neighbour, neighbours;
-  };
-  struct Part {
-    std::vector<Seed> seeds;
-    std::vector<Neighbour> neighbours;
-  };
-  auto eligible = [&](const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) {
-    if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
-    const NdtCell* c = node->payload();
-    if (c->labels.majorityClass() != cls) return false;
-    return !settings_.instance_aware || c->labels.majorityInstance() == inst;
-  };
-  const size_t n = updates.size();
-  const size_t part_count = updatePartCount();
-  std::vector<Part> parts(part_count);
-  update_.parallelFor(part_count, 1, [&](size_t p) {
-    Part& part = parts[p];
-    for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
-      const CellUpdate& u = updates[i];
-      if (u.local_cell < 0) continue;
-      ClusteredNdtOcTreeNode* node = cellAt(u.key);
-      if (!node || !tree_.isNodeOccupied(node)) continue;
-      const NdtCell& cell = *node->payload();
-      const uint16_t cls = cell.labels.majorityClass();
-      if (!settings_.isClusterable(cls)) continue;
-      const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
-      Seed seed{node, u.key, cls, inst, static_cast<uint32_t>(part.neighbours.size()), 0};
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            if (dx == 0 && dy == 0 && dz == 0) continue;
-            const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
-                                        static_cast<octomap::key_type>(u.key[1] + dy),
-                                        static_cast<octomap::key_type>(u.key[2] + dz));
-            ClusteredNdtOcTreeNode* other = cellAt(nk);
-            if (!eligible(other, cls, inst)) continue;
-            const CellUpdate* hit = update_.findUpdate(nk);
-            part.neighbours.push_back({nk, other, hit && hit->local_cell >= 0});
-            ++seed.neighbours;
-          }
-      part.seeds.push_back(seed);
-    }
-  });
-
+  const std::vector<GrowthPart> parts = findGrowthSeeds();
   std::vector<uint32_t> grown;
-  for (const Part& part : parts) {
-    for (const Seed& seed : part.seeds) {
-      NdtCell& cell = *seed.node->payload();
-      uint32_t root;
-      if (cell.cluster == 0) {
-        root = clusters.create(seed.cls, seed.inst);
-        clusters.addMember(root, seed.key);
-        cell.cluster = root;
-        cell.membership = 1.0f;
-      } else {
-        root = clusters.find(cell.cluster);
-        const ClusterIndex::Cluster& c = clusters.cluster(root);
-        if (c.label != seed.cls || (settings_.instance_aware && c.instance != seed.inst)) continue;
-      }
-      for (uint32_t k = seed.first_neighbour; k < seed.first_neighbour + seed.neighbours; ++k) {
-        const Neighbour& nb = part.neighbours[k];
-        NdtCell& oc = *nb.node->payload();
-        if (oc.cluster != 0) {
-          const uint32_t r2 = clusters.find(oc.cluster);
-          if (r2 == root) continue;
-          const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
-          if (c2.label != seed.cls || (settings_.instance_aware && c2.instance != seed.inst)) continue;
-          root = clusters.unite(root, r2);
-          grown.push_back(root);
-        } else {
-          // An unclustered neighbour joins only on fresh evidence of its
-          // own: a hit in this scan (cells that left by membership stay out
-          // until they are hit again).
-          if (!nb.hit) continue;
-          clusters.addMember(root, nb.key);
-          oc.cluster = root;
-          oc.membership = 1.0f;
-        }
-      }
-    }
-  }
+  for (const GrowthPart& part : parts)
+    for (const GrowthSeed& seed : part.seeds) growFrom(seed, part, grown);
   // Canonical ids: every cell names its root.
+  ClusterIndex& clusters = clusters_;
   for (uint32_t& id : grown) id = clusters.find(id);
   std::sort(grown.begin(), grown.end());
   grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
@@ -329,9 +271,84 @@ void ClusterUpdate::growClusters() {
   clusters.canonicalize();
 }
 
-void ClusterUpdate::afterApply() {
-  clearVacatedClusters();
-  growClusters();
+bool ClusterUpdate::canGrowInto(const ClusteredNdtOcTreeNode* node, uint16_t cls, uint16_t inst) const {
+  if (!node || !tree_.isNodeOccupied(node)) return false;  // ghosts do not grow
+  const LabelHistogram& labels = node->payload()->labels;
+  const uint16_t own_cls = labels.majorityClass();
+  if (own_cls != cls) return false;  // the instance is looked up only when it can matter
+  return settings_.sameObject(own_cls, settings_.instance_aware ? labels.majorityInstance() : 0, cls, inst);
+}
+
+std::vector<ClusterUpdate::GrowthPart> ClusterUpdate::findGrowthSeeds() {
+  const std::vector<CellUpdate>& updates = updates_;
+  const size_t n = updates.size();
+  const size_t part_count = updatePartCount();
+  std::vector<GrowthPart> parts(part_count);
+  parallel_for_(part_count, [&](size_t p) {
+    GrowthPart& part = parts[p];
+    for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
+      const CellUpdate& u = updates[i];
+      if (u.local_cell < 0) continue;
+      ClusteredNdtOcTreeNode* node = cellAt(u.key);
+      if (!node || !tree_.isNodeOccupied(node)) continue;
+      const NdtCell& cell = *node->payload();
+      const uint16_t cls = cell.labels.majorityClass();
+      if (!settings_.isClusterable(cls)) continue;
+      const uint16_t inst = settings_.instance_aware ? cell.labels.majorityInstance() : 0;
+      GrowthSeed seed{node, u.key, cls, inst, static_cast<uint32_t>(part.neighbours.size()), 0};
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            if (dx == 0 && dy == 0 && dz == 0) continue;
+            const octomap::OcTreeKey nk(static_cast<octomap::key_type>(u.key[0] + dx),
+                                        static_cast<octomap::key_type>(u.key[1] + dy),
+                                        static_cast<octomap::key_type>(u.key[2] + dz));
+            ClusteredNdtOcTreeNode* other = cellAt(nk);
+            if (!canGrowInto(other, cls, inst)) continue;
+            const CellUpdate* hit = findCellUpdate(updates_, nk);
+            part.neighbours.push_back({nk, other, hit && hit->local_cell >= 0});
+            ++seed.neighbours;
+          }
+      part.seeds.push_back(seed);
+    }
+  });
+  return parts;
+}
+
+void ClusterUpdate::growFrom(const GrowthSeed& seed, const GrowthPart& part, std::vector<uint32_t>& grown) {
+  ClusterIndex& clusters = clusters_;
+  NdtCell& cell = *seed.node->payload();
+  uint32_t root;
+  if (cell.cluster == 0) {
+    root = clusters.create(seed.cls, seed.inst);
+    clusters.addMember(root, seed.key);
+    cell.cluster = root;
+    cell.membership = 1.0f;
+  } else {
+    root = clusters.find(cell.cluster);
+    const ClusterIndex::Cluster& c = clusters.cluster(root);
+    if (!settings_.sameObject(seed.cls, seed.inst, c.label, c.instance)) return;
+  }
+  for (uint32_t k = seed.first_neighbour; k < seed.first_neighbour + seed.neighbours; ++k) {
+    const GrowthNeighbour& nb = part.neighbours[k];
+    NdtCell& oc = *nb.node->payload();
+    if (oc.cluster != 0) {
+      const uint32_t r2 = clusters.find(oc.cluster);
+      if (r2 == root) continue;
+      const ClusterIndex::Cluster& c2 = clusters.cluster(r2);
+      if (!settings_.sameObject(seed.cls, seed.inst, c2.label, c2.instance)) continue;
+      root = clusters.unite(root, r2);
+      grown.push_back(root);
+    } else {
+      // An unclustered neighbour joins only on fresh evidence of its own: a
+      // hit in this scan (cells that left by membership stay out until they
+      // are hit again).
+      if (!nb.hit) continue;
+      clusters.addMember(root, nb.key);
+      oc.cluster = root;
+      oc.membership = 1.0f;
+    }
+  }
 }
 
 }  // namespace cndt

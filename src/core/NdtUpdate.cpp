@@ -5,12 +5,14 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "CellGaussian.h"
 #include "ClusterUpdate.h"
 #include "RadixSort.h"
+#include "StageTimer.h"
 #include "TreeInternals.h"
+#include "UpdateTuning.h"
 #include "cndt_octomap/NdtMoments.h"
 #include "cndt_octomap/RayTraversal.h"
 
@@ -18,6 +20,10 @@ namespace cndt {
 namespace {
 
 constexpr double kFixedScale = 16777216.0;  // 2^24: log-odds to fixed point
+// The sensor noise grows with the distance t of x_ML from the sensor:
+// s = sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m.
+constexpr double kNoiseGrowth_m = 0.5;
+constexpr double kNoiseGrowthRange_m = 30.0;
 
 inline int64_t toFixed(double v) { return std::llround(v * kFixedScale); }
 inline double fromFixed(int64_t v) { return static_cast<double>(v) / kFixedScale; }
@@ -39,7 +45,7 @@ PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean
   const Eigen::Vector3d x = origin + t * dir;
   const Eigen::Vector3d dx = x - mean;
   const double h = std::exp(-0.5 * dx.dot(inv * dx));       // likelihood of x_ML
-  const double s = model.sensor_noise_m + 0.5 * t / 30.0;    // range-dependent noise
+  const double s = model.sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m;
   const double to_end = length - t;                          // |x_ML - z|
   const double e = std::exp(-to_end * to_end / (2.0 * s * s));  // x_ML explained by the hit itself
   const double p = std::max(model.min_pass_probability, 0.5 - model.eta * h * (1.0 - e));
@@ -57,7 +63,158 @@ NdtUpdate::NdtUpdate(ClusteredNdtOcTree& tree) : tree_(tree), updates_(tree.inte
 
 using BlockMap = detail::ScanBlockMap<TraversalEntry>;
 
-// ---- step 2-3: rays --------------------------------------------------------------
+// ---- step 2: rays ---------------------------------------------------------------
+
+namespace {
+
+// Casts the rays of a range of local cells into one thread's table. Each
+// voxel is classified once per thread, on its first visit: no Gaussian
+// (misses are counted as points), or a payload cell / scan Gaussian with its
+// own pass record. Later visits cost one lookup.
+struct RayCaster {
+  const NdtSensorModel& model;
+  const LocalNdtGrid& grid;
+  const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
+  const std::vector<ScanGaussian>& scan_gaussians;
+  const detail::FlatKeyMap<uint32_t>& scan_gaussian_of;
+  Eigen::Vector3d origin;
+  octomap::OcTreeKey origin_key;
+  double resolution;
+
+  void cast(size_t begin, size_t end, RayScratch& local) const {
+    for (size_t i = begin; i < end; ++i) {
+      const LocalNdtCell& c = grid.cells[i];
+      const Eigen::Vector3d dir_full = c.mean - origin;
+      const double length = dir_full.norm();
+      if (!(length > 1e-9)) continue;
+      const Eigen::Vector3d dir = dir_full / length;
+      local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, resolution,
+                                         [&](const octomap::OcTreeKey& key) { visit(key, c, dir, length, local); });
+    }
+  }
+
+  TraversalEntry& entryOf(const octomap::OcTreeKey& key, RayScratch& local) const {
+    const uint64_t block_key = BlockMap::blockKey(key);
+    if (block_key != local.last_block_key || !local.last_block) {
+      local.last_block = &local.map.block(block_key);
+      local.last_block_key = block_key;
+    }
+    TraversalEntry& entry = local.last_block->entries[BlockMap::childOf(key)];
+    if (entry.pass == TraversalEntry::kUnvisited) {
+      const uint64_t packed = detail::packKey(key);
+      entry.pass = TraversalEntry::kNoGaussian;
+      auto* const* node = index.find(packed);
+      const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
+      if (node || scan_g) {
+        entry.pass = static_cast<int32_t>(local.passes.size());
+        local.passes.push_back({node ? *node : nullptr, scan_g ? static_cast<int32_t>(*scan_g) : 0});
+      }
+    }
+    return entry;
+  }
+
+  void visit(const octomap::OcTreeKey& key, const LocalNdtCell& c, const Eigen::Vector3d& dir, double length,
+             RayScratch& local) const {
+    TraversalEntry* entry = &entryOf(key, local);
+    if (entry->pass < 0) {
+      entry->miss_points += c.count;
+      return;
+    }
+    PassRecord& rec = local.passes[static_cast<size_t>(entry->pass)];
+    const NdtCell* cell = rec.node ? rec.node->payload() : nullptr;
+    const double n = c.count;
+    PassResult pass;
+    if (cell && cell->gaussian_valid)
+      pass = passEvidence(model, cell->moments.meanVector(), unpackSymmetric(cell->inverse_covariance), origin,
+                          dir, length, n);
+    else if (rec.scan_gaussian > 0)
+      pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
+                          scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
+    else {
+      entry->miss_points += c.count;  // a payload cell without a valid Gaussian
+      return;
+    }
+    if (!pass.counted) return;
+    if (pass.decisive) {
+      rec.decisive_fx += toFixed(pass.log_odds);
+      ++rec.decisive_rays;
+    } else {
+      rec.pass_fx += toFixed(pass.log_odds);
+    }
+  }
+};
+
+void resetRayScratch(RayScratch& s) {
+  s.map.newScan();
+  s.passes.clear();
+  s.traversed = 0;
+  s.last_block = nullptr;
+}
+
+// A thread's table becomes a list of records in Morton order, sorted on
+// that thread: its blocks are sorted by the Morton code of the block (a
+// voxel's code is its block's, shifted, with the child index below), then
+// read out child by child. The lists are merged in collectCellEvidence.
+void sortRayEvidence(RayScratch& s) {
+  s.block_order.clear();
+  s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
+    s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
+  });
+  detail::radixSortByKey(s.block_order, s.block_order_scratch,
+                         [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
+  s.evidence.clear();
+  detail::reserveWithHeadroom(s.evidence, 3 * s.block_order.size());
+  for (const RayScratch::BlockRef& ref : s.block_order) {
+    const octomap::OcTreeKey base = detail::unpackKey(ref.block->tagged & BlockMap::kKeyMask);
+    for (unsigned child = 0; child < 8; ++child) {
+      const TraversalEntry& e = ref.block->entries[child];
+      if (e.pass == TraversalEntry::kUnvisited) continue;
+      const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
+                                   static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
+                                   static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
+      RayEvidence r;
+      r.packed_key = detail::packKey(key);
+      r.morton = (ref.morton << 3) | child;
+      r.miss_points = e.miss_points;
+      if (e.pass >= 0) {
+        const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
+        r.node = p.node;
+        r.pass_fx = p.pass_fx;
+        r.decisive_fx = p.decisive_fx;
+        r.decisive_rays = p.decisive_rays;
+      }
+      s.evidence.push_back(r);
+    }
+  }
+}
+
+}  // namespace
+
+// The scan's own Gaussians, for cells the map has no Gaussian of yet (a ray
+// through a cell with one uses the map's): one slot per local cell, the
+// inverses computed on the tree's threads.
+void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of) {
+  const NdtSensorModel& model = tree_.sensor_model_;
+  const auto& index = tree_.internals_->cells;
+  std::vector<ScanGaussian>& scan_gaussians = tree_.internals_->scan_gaussians;
+  scan_gaussians.resize(grid.cells.size());
+  constexpr size_t kBlock = tuning::kScanGaussiansPerTask;
+  const size_t blocks = (grid.cells.size() + kBlock - 1) / kBlock;
+  parallelFor(blocks, 1, [&](size_t b) {
+    for (size_t i = b * kBlock; i < std::min(grid.cells.size(), (b + 1) * kBlock); ++i) {
+      const LocalNdtCell& c = grid.cells[i];
+      ScanGaussian& g = scan_gaussians[i];
+      g.valid = false;
+      if (c.count < model.min_points_for_gaussian) continue;
+      auto* const* node = index.find(detail::packKey(c.key));
+      if (node && (*node)->payload()->gaussian_valid) continue;
+      g.valid = regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, g.inverse);
+    }
+  });
+  for (size_t i = 0; i < grid.cells.size(); ++i)
+    if (scan_gaussians[i].valid)
+      scan_gaussian_of[detail::packKey(grid.cells[i].key)] = static_cast<uint32_t>(i + 1);
+}
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
   auto& internals = *tree_.internals_;
@@ -65,178 +222,138 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   octomap::OcTreeKey origin_key;
   if (!tree_.coordToKeyChecked(origin_pt, origin_key)) return;  // origin outside the key space
   const NdtSensorModel& model = tree_.sensor_model_;
-  const double res = tree_.getResolution();
-  const Eigen::Vector3d origin(origin_pt.x(), origin_pt.y(), origin_pt.z());
-  const auto& index = internals.cells;
-
-  // The scan's own Gaussians, for cells the map has no Gaussian of yet (a
-  // ray through a cell with one uses the map's): one slot per local cell,
-  // the inverses computed on the tree's threads.
-  std::vector<ScanGaussian>& scan_gaussians = internals.scan_gaussians;
-  scan_gaussians.clear();
-  detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian
-                                                     ? grid.cells.size() + 16
-                                                     : 16);
-  if (model.judge_new_cells_by_scan_gaussian) {
-    scan_gaussians.resize(grid.cells.size());
-    const size_t blocks = (grid.cells.size() + 1023) / 1024;
-    parallelFor(blocks, 1, [&](size_t b) {
-      for (size_t i = b * 1024; i < std::min(grid.cells.size(), (b + 1) * 1024); ++i) {
-        const LocalNdtCell& c = grid.cells[i];
-        ScanGaussian& g = scan_gaussians[i];
-        g.valid = false;
-        if (c.count < model.min_points_for_gaussian) continue;
-        auto* const* node = index.find(detail::packKey(c.key));
-        if (node && (*node)->payload()->gaussian_valid) continue;
-        g.valid = regularizedInverseCovariance(c.scatter / (c.count - 1.0), model.eigenvalue_ratio, g.inverse);
-      }
-    });
-    for (size_t i = 0; i < grid.cells.size(); ++i)
-      if (scan_gaussians[i].valid)
-        scan_gaussian_of[detail::packKey(grid.cells[i].key)] = static_cast<uint32_t>(i + 1);
-  }
-
-  // Each voxel is classified once per thread, on its first visit: no
-  // Gaussian (misses are counted as points), or a payload cell / scan
-  // Gaussian with its own pass record. Later visits cost one lookup.
-  auto castRange = [&](size_t begin, size_t end, RayScratch& local) {
-    for (size_t i = begin; i < end; ++i) {
-      const LocalNdtCell& c = grid.cells[i];
-      const Eigen::Vector3d dir_full = c.mean - origin;
-      const double length = dir_full.norm();
-      if (!(length > 1e-9)) continue;
-      const Eigen::Vector3d dir = dir_full / length;
-      const double n = c.count;
-      local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, res,
-                                         [&](const octomap::OcTreeKey& key) {
-        const uint64_t block_key = BlockMap::blockKey(key);
-        if (block_key != local.last_block_key || !local.last_block) {
-          local.last_block = &local.map.block(block_key);
-          local.last_block_key = block_key;
-        }
-        TraversalEntry* entry = &local.last_block->entries[BlockMap::childOf(key)];
-        if (entry->pass == TraversalEntry::kUnvisited) {
-          const uint64_t packed = detail::packKey(key);
-          entry->pass = TraversalEntry::kNoGaussian;
-          auto* const* node = index.find(packed);
-          const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
-          if (node || scan_g) {
-            entry->pass = static_cast<int32_t>(local.passes.size());
-            local.passes.push_back({node ? *node : nullptr, scan_g ? static_cast<int32_t>(*scan_g) : 0});
-          }
-        }
-        if (entry->pass < 0) {
-          entry->miss_points += c.count;
-          return;
-        }
-        PassRecord& rec = local.passes[static_cast<size_t>(entry->pass)];
-        const NdtCell* cell = rec.node ? rec.node->payload() : nullptr;
-        PassResult pass;
-        if (cell && cell->gaussian_valid)
-          pass = passEvidence(model, cell->moments.meanVector(),
-                              unpackSymmetric(cell->inverse_covariance), origin, dir, length, n);
-        else if (rec.scan_gaussian > 0)
-          pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
-                              scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
-        else {
-          entry->miss_points += c.count;  // a payload cell without a valid Gaussian
-          return;
-        }
-        if (!pass.counted) return;
-        if (pass.decisive) {
-          rec.decisive_fx += toFixed(pass.log_odds);
-          ++rec.decisive_rays;
-        } else {
-          rec.pass_fx += toFixed(pass.log_odds);
-        }
-      });
-    }
-  };
-  auto reset = [](RayScratch& s) {
-    s.map.newScan();
-    s.passes.clear();
-    s.traversed = 0;
-    s.last_block = nullptr;
-  };
-  // Each thread's table becomes a list of records in Morton order, sorted
-  // on that thread: its blocks are sorted by the Morton code of the block
-  // (a voxel's code is its block's, shifted, with the child index below),
-  // then read out child by child. The lists are merged in gatherUpdates.
-  auto collect = [](RayScratch& s) {
-    s.block_order.clear();
-    s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
-      s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
-    });
-    detail::radixSortByKey(s.block_order, s.block_order_scratch,
-                           [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
-    s.evidence.clear();
-    detail::reserveWithHeadroom(s.evidence, 3 * s.block_order.size());
-    for (const RayScratch::BlockRef& ref : s.block_order) {
-      const octomap::OcTreeKey base = detail::unpackKey(ref.block->tagged & BlockMap::kKeyMask);
-      for (unsigned child = 0; child < 8; ++child) {
-        const TraversalEntry& e = ref.block->entries[child];
-        if (e.pass == TraversalEntry::kUnvisited) continue;
-        const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
-                                     static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
-                                     static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
-        RayEvidence r;
-        r.packed_key = detail::packKey(key);
-        r.morton = (ref.morton << 3) | child;
-        r.miss_points = e.miss_points;
-        if (e.pass >= 0) {
-          const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
-          r.node = p.node;
-          r.pass_fx = p.pass_fx;
-          r.decisive_fx = p.decisive_fx;
-          r.decisive_rays = p.decisive_rays;
-        }
-        s.evidence.push_back(r);
-      }
-    }
-  };
+  internals.scan_gaussians.clear();
+  detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian ? grid.cells.size() + 16
+                                                                                        : 16);
+  if (model.judge_new_cells_by_scan_gaussian) prepareScanGaussians(grid, scan_gaussian_of);
+  const RayCaster caster{model,
+                         grid,
+                         internals.cells,
+                         internals.scan_gaussians,
+                         scan_gaussian_of,
+                         Eigen::Vector3d(origin_pt.x(), origin_pt.y(), origin_pt.z()),
+                         origin_key,
+                         tree_.getResolution()};
   std::vector<RayScratch*> used;
-  if (tree_.threads_ <= 1 || grid.cells.size() < 256) {
+  if (tree_.threads_ <= 1 || grid.cells.size() < tuning::kSerialRayCells) {
     RayScratch& local = internals.serial_rays;
-    reset(local);
-    castRange(0, grid.cells.size(), local);
+    resetRayScratch(local);
+    caster.cast(0, grid.cells.size(), local);
     used.push_back(&local);
   } else {
-    for (RayScratch& s : internals.thread_rays) reset(s);
+    for (RayScratch& s : internals.thread_rays) resetRayScratch(s);
     internals.arena(tree_.threads_).execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), 64),
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, grid.cells.size(), tuning::kRayCellsPerTask),
                         [&](const tbb::blocked_range<size_t>& r) {
-                          castRange(r.begin(), r.end(), internals.thread_rays.local());
+                          caster.cast(r.begin(), r.end(), internals.thread_rays.local());
                         });
     });
     for (RayScratch& s : internals.thread_rays)
       if (s.traversed > 0) used.push_back(&s);
   }
-  parallelFor(used.size(), 1, [&](size_t i) { collect(*used[i]); });
+  parallelFor(used.size(), 1, [&](size_t i) { sortRayEvidence(*used[i]); });
   for (RayScratch* s : used) {
     stats_.traversed_cells += s->traversed;
     internals.evidence.push_back(&s->evidence);
   }
 }
 
-// ---- gather: one update per touched cell, Morton order ------------------------------
+// ---- step 3: one update per touched cell, Morton order ------------------------------
 
-void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
+namespace {
+
+size_t lowerBound(const std::vector<RayEvidence>& l, uint64_t m) {
+  return static_cast<size_t>(
+      std::lower_bound(l.begin(), l.end(), m, [](const RayEvidence& r, uint64_t v) { return r.morton < v; }) -
+      l.begin());
+}
+
+// One Morton range of step 3: the threads' ray records of the range merged
+// with its local cells (the hits), one CellUpdate per cell, in order.
+struct EvidenceMerge {
+  const LocalNdtGrid& grid;
+  const std::vector<const std::vector<RayEvidence>*>& lists;  // per thread, Morton order
+  const std::vector<uint64_t>& cell_morton;                   // of the local cells
+  const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
+  double logit_hit, logit_miss;
+
+  void mergeRange(uint64_t m_first, uint64_t m_next, bool last, std::vector<CellUpdate>& part) const {
+    part.clear();
+    const size_t n_lists = lists.size();
+    std::vector<size_t> e(n_lists), e_end(n_lists);
+    size_t records = 0;
+    for (size_t l = 0; l < n_lists; ++l) {
+      e[l] = lowerBound(*lists[l], m_first);
+      e_end[l] = last ? lists[l]->size() : lowerBound(*lists[l], m_next);
+      records += e_end[l] - e[l];
+    }
+    auto cellBound = [&](uint64_t m) {
+      return static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m) - cell_morton.begin());
+    };
+    size_t c = cellBound(m_first);
+    const size_t c_end = last ? grid.cells.size() : cellBound(m_next);
+    detail::reserveWithHeadroom(part, records + (c_end - c));
+    for (;;) {
+      uint64_t m = c < c_end ? cell_morton[c] : ~0ull;
+      for (size_t l = 0; l < n_lists; ++l)
+        if (e[l] < e_end[l]) m = std::min(m, (*lists[l])[e[l]].morton);
+      if (m == ~0ull) break;  // 48-bit codes: never a real one
+      part.push_back(cellUpdate(m, e, e_end, c, c_end));
+    }
+  }
+
+  // The update of the cell with Morton code m; advances the list cursors
+  // and the local-cell cursor past it.
+  CellUpdate cellUpdate(uint64_t m, std::vector<size_t>& e, const std::vector<size_t>& e_end, size_t& c,
+                        size_t c_end) const {
+    CellUpdate u;
+    u.morton = m;
+    int64_t pass_fx = 0, decisive_fx = 0;
+    uint64_t miss_points = 0;
+    bool have_node = false;
+    // Integer sums: the same whichever thread saw which part of a cell.
+    for (size_t l = 0; l < lists.size(); ++l) {
+      if (e[l] == e_end[l] || (*lists[l])[e[l]].morton != m) continue;
+      const RayEvidence& r = (*lists[l])[e[l]++];
+      u.key = detail::unpackKey(r.packed_key);
+      pass_fx += r.pass_fx;
+      decisive_fx += r.decisive_fx;
+      miss_points += r.miss_points;
+      u.decisive_rays += r.decisive_rays;
+      if (r.node) u.node = r.node;
+      have_node = true;  // the ray step looked the cell up
+    }
+    if (c < c_end && cell_morton[c] == m) {
+      u.key = grid.cells[c].key;
+      u.local_cell = static_cast<int32_t>(c);
+      u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
+      ++c;
+    }
+    if (!have_node) {
+      auto* const* node = index.find(detail::packKey(u.key));
+      u.node = node ? *node : nullptr;
+    }
+    u.other_log_odds = static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
+    u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
+    return u;
+  }
+};
+
+}  // namespace
+
+void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
-  const double logit_hit = logit(model.prob_hit);
-  const double logit_miss = logit(model.prob_miss);
-  const auto& index = tree_.internals_->cells;
   // One list of ray evidence per thread that cast rays, each in Morton
   // order; a cell appears at most once per list.
   const std::vector<const std::vector<RayEvidence>*>& lists = tree_.internals_->evidence;
-  const size_t n_lists = lists.size();
   std::vector<uint64_t> cell_morton(grid.cells.size());
   for (size_t c = 0; c < grid.cells.size(); ++c) cell_morton[c] = mortonCode(grid.cells[c].key);
+  const EvidenceMerge merge{grid, lists, cell_morton, tree_.internals_->cells, logit(model.prob_hit),
+                            logit(model.prob_miss)};
 
   // Parts: Morton ranges [m_begin[p], m_begin[p + 1]), bounded by quantiles
-  // of the longest list. Each part merges the lists' records of its range
-  // with its local cells (the hits); concatenated in order, the parts are
-  // sorted.
-  const size_t parts = tree_.threads_ <= 1 ? 1 : 8 * tree_.threads_;
+  // of the longest list; concatenated in order, the parts are sorted.
+  const size_t parts = tree_.threads_ <= 1 ? 1 : tuning::kPartsPerThread * tree_.threads_;
   std::vector<uint64_t> m_begin(parts + 1, ~0ull);
   m_begin[0] = 0;
   const std::vector<RayEvidence>* longest = nullptr;
@@ -244,69 +361,9 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
     if (!longest || l->size() > longest->size()) longest = l;
   for (size_t p = 1; p < parts; ++p)
     m_begin[p] = longest && !longest->empty() ? (*longest)[p * longest->size() / parts].morton : ~0ull;
-  auto lowerBound = [](const std::vector<RayEvidence>& l, uint64_t m) {
-    return static_cast<size_t>(std::lower_bound(l.begin(), l.end(), m,
-                                                [](const RayEvidence& r, uint64_t v) { return r.morton < v; }) -
-                               l.begin());
-  };
   std::vector<std::vector<CellUpdate>>& out = tree_.internals_->update_parts;
   out.resize(parts);
-  parallelFor(parts, 1, [&](size_t p) {
-    std::vector<CellUpdate>& part = out[p];
-    part.clear();
-    const bool last = p + 1 == parts;
-    std::vector<size_t> e(n_lists), e_end(n_lists);
-    size_t records = 0;
-    for (size_t l = 0; l < n_lists; ++l) {
-      e[l] = lowerBound(*lists[l], m_begin[p]);
-      e_end[l] = last ? lists[l]->size() : lowerBound(*lists[l], m_begin[p + 1]);
-      records += e_end[l] - e[l];
-    }
-    size_t c = static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m_begin[p]) -
-                                   cell_morton.begin());
-    const size_t c_end = last ? grid.cells.size()
-                              : static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(),
-                                                                     m_begin[p + 1]) -
-                                                    cell_morton.begin());
-    detail::reserveWithHeadroom(part, records + (c_end - c));
-    for (;;) {
-      uint64_t m = c < c_end ? cell_morton[c] : ~0ull;
-      for (size_t l = 0; l < n_lists; ++l)
-        if (e[l] < e_end[l]) m = std::min(m, (*lists[l])[e[l]].morton);
-      if (m == ~0ull) break;  // 48-bit codes: never a real one
-      CellUpdate u;
-      u.morton = m;
-      int64_t pass_fx = 0, decisive_fx = 0;
-      uint64_t miss_points = 0;
-      bool have_node = false;
-      // Integer sums: the same whichever thread saw which part of a cell.
-      for (size_t l = 0; l < n_lists; ++l) {
-        if (e[l] == e_end[l] || (*lists[l])[e[l]].morton != m) continue;
-        const RayEvidence& r = (*lists[l])[e[l]++];
-        u.key = detail::unpackKey(r.packed_key);
-        pass_fx += r.pass_fx;
-        decisive_fx += r.decisive_fx;
-        miss_points += r.miss_points;
-        u.decisive_rays += r.decisive_rays;
-        if (r.node) u.node = r.node;
-        have_node = true;  // the ray step looked the cell up
-      }
-      if (c < c_end && cell_morton[c] == m) {
-        u.key = grid.cells[c].key;
-        u.local_cell = static_cast<int32_t>(c);
-        u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
-        ++c;
-      }
-      if (!have_node) {
-        auto* const* node = index.find(detail::packKey(u.key));
-        u.node = node ? *node : nullptr;
-      }
-      u.other_log_odds =
-          static_cast<float>(fromFixed(pass_fx) + static_cast<double>(miss_points) * logit_miss);
-      u.decisive_log_odds = static_cast<float>(fromFixed(decisive_fx));
-      part.push_back(u);
-    }
-  });
+  parallelFor(parts, 1, [&](size_t p) { merge.mergeRange(m_begin[p], m_begin[p + 1], p + 1 == parts, out[p]); });
   std::vector<size_t> offset(parts + 1, 0);
   for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + out[p].size();
   // Every slot is overwritten, so only slots beyond the last scan's are
@@ -321,43 +378,19 @@ void NdtUpdate::gatherUpdates(const LocalNdtGrid& grid) {
   });
 }
 
-const CellUpdate* NdtUpdate::findUpdate(const octomap::OcTreeKey& key) const {
+const CellUpdate* findCellUpdate(const std::vector<CellUpdate>& updates, const octomap::OcTreeKey& key) {
   const uint64_t m = mortonCode(key);
-  auto it = std::lower_bound(updates_.begin(), updates_.end(), m,
+  auto it = std::lower_bound(updates.begin(), updates.end(), m,
                              [](const CellUpdate& u, uint64_t v) { return u.morton < v; });
-  return (it != updates_.end() && it->morton == m) ? &*it : nullptr;
+  return (it != updates.end() && it->morton == m) ? &*it : nullptr;
 }
 
-// ---- step 5: apply in one depth-first walk ------------------------------------------
-
-void NdtUpdate::refreshGaussian(const NdtSensorModel& model, NdtCell& cell) {
-  cell.gaussian_valid = false;
-  if (cell.moments.count < static_cast<float>(model.min_points_for_gaussian)) return;
-  Eigen::Matrix3d inv;
-  if (!regularizedInverseCovariance(cell.moments.covariance(), model.eigenvalue_ratio, inv)) return;
-  cell.inverse_covariance = packSymmetric(inv);
-  cell.gaussian_valid = true;
-}
+// ---- step 5: the write to the tree, one depth-first walk ----------------------------
 
 void NdtUpdate::refreshAllGaussians(ClusteredNdtOcTree& tree) {
   tree.internals_->cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
-    refreshGaussian(tree.sensor_model_, *node->payload());
+    detail::refreshCellGaussian(tree.sensor_model_, *node->payload());
   });
-}
-
-void NdtUpdate::forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key) {
-  const uint64_t packed = detail::packKey(key);
-  auto* const* found = tree.internals_->cells.find(packed);
-  if (!found) return;
-  ClusteredNdtOcTreeNode* node = *found;
-  if (NdtCell* cell = node->payload(); cell && cell->cluster != 0) {
-    ClusterIndex& clusters = tree.clusters_;
-    const uint32_t root = clusters.find(cell->cluster);
-    clusters.removeMember(root, key);
-    if (clusters.cluster(root).members.empty()) clusters.release(root);
-  }
-  node->clearPayload();
-  tree.internals_->cells.erase(packed);
 }
 
 void NdtUpdate::mergeHit(NdtCell& cell, const LocalNdtCell& local) const {
@@ -372,7 +405,7 @@ void NdtUpdate::mergeHit(NdtCell& cell, const LocalNdtCell& local) const {
     cell.labels.scale(static_cast<float>(kept / old_count));
   }
   for (const auto& [label, points] : local.labels) cell.labels.add(label, static_cast<float>(points));
-  refreshGaussian(model, cell);
+  detail::refreshCellGaussian(model, cell);
 }
 
 // What one part of the tree walk changed beyond its own nodes; merged (in
@@ -437,7 +470,7 @@ void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
     }
     mergeHit(*cell, grid.cells[u.local_cell]);
   }
-  // Recent evidence counts (DESIGN.md s.5): a hit, or a decisive pass
+  // Recent evidence counts: a hit, or a decisive pass
   // without a hit. Members got theirs from the cluster step already.
   if (cell && u.counts_given) {
     cell->hits = u.new_hits;
@@ -470,7 +503,7 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
   }
   // Splitting for the parallel walk: ranges small enough become tasks; the
   // nodes above them are finished afterwards, bottom-up (`top`, post-order).
-  if (split && (static_cast<size_t>(end - begin) <= split_size || depth + 4 >= tree_depth)) {
+  if (split && (static_cast<size_t>(end - begin) <= split_size || depth + tuning::kWalkTaskLevels >= tree_depth)) {
     split->push_back({node, depth, just_created, begin, end});
     return;
   }
@@ -482,7 +515,7 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
     // short ones.
     auto sameChild = [&](const CellUpdate& u) { return ((u.morton >> shift) & 7u) == child; };
     CellUpdate* next;
-    if (end - it > 64) {
+    if (end - it > tuning::kLinearChildScan) {
       next = std::partition_point(it + 1, end, sameChild);
     } else {
       next = it + 1;
@@ -509,7 +542,7 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
   if (!pruneChildren(node, r)) node->updateOccupancyChildren();
 }
 
-void NdtUpdate::applyUpdates(const LocalNdtGrid& grid, Clamp clamp) {
+void NdtUpdate::writeToTree(const LocalNdtGrid& grid, Clamp clamp) {
   applyList(updates_, grid, clamp);
   // Cluster members updated through their cluster alone: a second walk.
   // Their leaves hold payloads, so the first walk pruned none of their
@@ -531,14 +564,15 @@ void NdtUpdate::applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& gri
   CellUpdate* begin = list.data();
   CellUpdate* end = begin + list.size();
   std::vector<ApplyResult> results(1);
-  if (tree_.threads_ <= 1 || list.size() < 4096) {
+  if (tree_.threads_ <= 1 || list.size() < tuning::kSerialUpdates) {
     applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0]);
   } else {
     // Disjoint subtrees in parallel; a subtree's nodes are touched by its
     // task only, and what reaches beyond them waits in its ApplyResult.
     std::vector<ApplyTask> tasks;
     std::vector<ClusteredNdtOcTreeNode*> top;
-    const size_t split_size = std::max<size_t>(512, list.size() / (16 * tree_.threads_));
+    const size_t split_size = std::max<size_t>(tuning::kMinUpdatesPerWalkTask,
+                                               list.size() / (tuning::kWalkTasksPerThread * tree_.threads_));
     applyRecurs(tree_.root, 0, created_root, begin, end, grid, clamp, results[0], &tasks,
                 split_size, &top);
     results.resize(tasks.size() + 1);
@@ -558,11 +592,7 @@ void NdtUpdate::applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& gri
     for (const auto& [packed, node] : r.new_cells) cells[packed] = node;
     for (const auto& [packed, cluster] : r.cleared_cells) {
       cells.erase(packed);
-      if (cluster == 0) continue;
-      ClusterIndex& clusters = tree_.clusters_;
-      const uint32_t root = clusters.find(cluster);
-      clusters.removeMember(root, detail::unpackKey(packed));
-      if (clusters.cluster(root).members.empty()) clusters.release(root);
+      detail::leaveClusterOf(tree_.clusters_, cluster, detail::unpackKey(packed));
     }
   }
   tree_.size_changed = true;
@@ -584,101 +614,76 @@ void NdtUpdate::parallelFor(size_t n, size_t grain, const std::function<void(siz
 
 void NdtUpdate::run(const octomap::Pointcloud& points, const uint32_t* labels,
                     const octomap::point3d& origin, double maxrange) {
-  using Clock = std::chrono::steady_clock;
-  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  const auto start = Clock::now();
+  {
+    detail::StageTimer total(stats_.seconds_total);
+    runSteps(points, labels, origin, maxrange);
+  }
+  tree_.last_stats_ = stats_;
+}
+
+// The steps of an NDT-OM / C-NDT-OM scan, in the order they run. Region
+// growing (6) comes after the write to the tree (5), where the paper grows
+// regions first: a cell the scan hits for the first time gets its payload
+// (Gaussian, labels, evidence counts) and its occupancy only in step 5, so
+// growing before it could join only cells of earlier scans, and a new
+// object would wait a scan to form. Memberships and sharing (4) run on the
+// clusters the earlier scans built.
+void NdtUpdate::runSteps(const octomap::Pointcloud& points, const uint32_t* labels,
+                         const octomap::point3d& origin, double maxrange) {
+  LocalNdtGrid& grid = tree_.internals_->grid;
+  {
+    detail::StageTimer t(stats_.seconds_local_grid);
+    buildScanGrid(points, labels, origin, maxrange, grid);  // 1. the scan's local NDT grid
+  }
+  {
+    detail::StageTimer t(stats_.seconds_rays);
+    castRays(grid, origin);  // 2. one ray per local cell, free evidence on its way
+  }
+  {
+    detail::StageTimer t(stats_.seconds_gather);
+    collectCellEvidence(grid);  // 3. one update per touched cell, in Morton order
+  }
+  ++tree_.scan_count_;
+  const bool objects = clusteringActive(tree_);
+  ClusterUpdate clusters(tree_,
+                         {tree_.clusters_, tree_.internals_->cells, tree_.internals_->via_cluster_updates,
+                          tree_.internals_->via_cluster_scratch},
+                         updates_, grid, stats_,
+                         [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); });
+  if (objects) {
+    detail::StageTimer t(stats_.seconds_clusters);
+    clusters.updateMemberships();  // 4a. rule 3, evidence counts, memberships delta
+    clusters.shareEvidence();      // 4b. every member's share of its object's evidence
+  }
+  {
+    detail::StageTimer t(stats_.seconds_apply);
+    writeToTree(grid, Clamp::Ndt);  // 5. log-odds, Gaussians, labels, free cells cleared
+  }
+  if (objects) {
+    detail::StageTimer t(stats_.seconds_clusters);
+    clusters.clearVacatedClusters();  // 6a. rule 2: ghosts of objects that left
+    clusters.growClusters();          // 6b. region growing, canonical ids
+  }
+}
+
+void NdtUpdate::buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels,
+                              const octomap::point3d& origin, double maxrange, LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
   LocalGridLimits limits;
   limits.min_range_m = model.min_range_m;
   limits.max_range_m = maxrange > 0.0 ? maxrange : model.max_range_m;
-  // 1. scan-local NDT grid
-  auto t = Clock::now();
-  LocalNdtGrid& grid = tree_.internals_->grid;
   buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits,
                     [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); },
                     tree_.internals_->grid_workspace, grid);
-  stats_.seconds_local_grid = since(t);
   stats_.points_in = points.size();
   stats_.points_used = grid.points_used;
   stats_.points_skipped = grid.points_skipped;
   stats_.local_cells = grid.cells.size();
-  // 2-3. one ray per local cell, evidence per traversed cell
-  t = Clock::now();
-  castRays(grid, origin);
-  stats_.seconds_rays = since(t);
-  t = Clock::now();
-  gatherUpdates(grid);
-  stats_.seconds_gather = since(t);
-  ++tree_.scan_count_;
-  if (clusteringActive(tree_)) {
-    ClusterUpdate clusters(*this, grid);
-    // 4. memberships and the evidence each object shares (eq. Delta l_i)
-    t = Clock::now();
-    clusters.shareEvidence();
-    stats_.seconds_clusters = since(t);
-    // 5. apply
-    t = Clock::now();
-    applyUpdates(grid, Clamp::Ndt);
-    stats_.seconds_apply = since(t);
-    // 6. ghosts of vacated objects, region growing, canonical cluster ids
-    t = Clock::now();
-    clusters.afterApply();
-    stats_.seconds_clusters += since(t);
-  } else {
-    t = Clock::now();
-    applyUpdates(grid, Clamp::Ndt);
-    stats_.seconds_apply = since(t);
-  }
-  stats_.seconds_total = since(start);
-  tree_.last_stats_ = stats_;
 }
 
 bool NdtUpdate::clusteringActive(const ClusteredNdtOcTree& tree) {
   return tree.mode_ == UpdateMode::ClusteredNdtOm && tree.clustering_.enabled &&
          tree.clustering_.w_cluster > 0.0;
-}
-
-void NdtUpdate::runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
-                                   const octomap::point3d& origin, double maxrange) {
-  octomap::KeySet free_cells, occupied_cells;
-  tree_.computeUpdate(points, origin, free_cells, occupied_cells, maxrange);
-  LocalGridLimits limits;
-  limits.max_range_m = maxrange;
-  const LocalNdtGrid grid = buildLocalNdtGrid(points, labels, origin, tree_.getResolution(), limits);
-  detail::FlatKeyMap<int32_t> local_of(grid.cells.size() + 16);
-  for (size_t i = 0; i < grid.cells.size(); ++i)
-    local_of[detail::packKey(grid.cells[i].key)] = static_cast<int32_t>(i) + 1;
-
-  const auto& index = tree_.internals_->cells;
-  updates_.clear();
-  updates_.reserve(free_cells.size() + occupied_cells.size());
-  auto add = [&](const octomap::OcTreeKey& key, bool hit) {
-    CellUpdate u;
-    u.key = key;
-    u.morton = mortonCode(key);
-    const uint64_t packed = detail::packKey(key);
-    if (hit) {
-      u.hit_log_odds = tree_.prob_hit_log;
-      const int32_t* local = local_of.find(packed);
-      u.local_cell = local ? *local - 1 : -1;
-    } else {
-      u.other_log_odds = tree_.prob_miss_log;
-    }
-    auto* const* node = index.find(packed);
-    u.node = node ? *node : nullptr;
-    updates_.push_back(u);
-  };
-  for (const auto& k : free_cells) add(k, false);
-  for (const auto& k : occupied_cells) add(k, true);
-  std::sort(updates_.begin(), updates_.end(),
-            [](const CellUpdate& a, const CellUpdate& b) { return a.morton < b.morton; });
-  stats_.points_in = points.size();
-  stats_.points_used = grid.points_used;
-  stats_.points_skipped = grid.points_skipped;
-  stats_.local_cells = grid.cells.size();
-  applyUpdates(grid, Clamp::OctoMap);
-  tree_.last_stats_ = stats_;
-  ++tree_.scan_count_;
 }
 
 }  // namespace cndt

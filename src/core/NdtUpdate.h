@@ -1,13 +1,14 @@
 #pragma once
 // The per-scan update of a ClusteredNdtOcTree in the NDT modes, one short
-// pipeline (DESIGN.md s.4):
-//   1. local NDT grid of the scan          (buildLocalNdtGrid)
-//   2. one ray per local cell, weight n    (castRays: exact 3D DDA)
-//   3. evidence per traversed cell         (passEvidence: x_ML, h, e, p)
-//   4. cluster sharing and memberships     (ClusterUpdate, c-ndt-om only)
-//   5. apply to the tree in Morton order   (applyRecurs: log-odds, Gaussians,
-//                                           labels, evidence counts, step 5)
-//   6. ghosts, region growing              (ClusterUpdate, c-ndt-om only)
+// pipeline (NdtUpdate::runSteps; docs/design.md has the equations):
+//   1. the scan's local NDT grid            (buildScanGrid)
+//   2. one ray per local cell, weight n     (castRays: exact 3D DDA, passEvidence:
+//                                            x_ML, h, e, p on each traversed cell)
+//   3. one update per touched cell          (collectCellEvidence, Morton order)
+//   4. memberships and shared evidence      (ClusterUpdate, c-ndt-om only)
+//   5. the write to the tree                (writeToTree: log-odds, Gaussians,
+//                                            labels, evidence counts, free cells cleared)
+//   6. ghosts and region growing            (ClusterUpdate, c-ndt-om only)
 
 // OcTreeKey.h needs these first.
 #include <cstddef>
@@ -17,11 +18,8 @@
 
 #include <octomap/OcTreeKey.h>
 
-#include <cstdint>
-#include <functional>
-#include <vector>
-
 #include "cndt_octomap/ClusteredNdtOcTree.h"
+#include "CellIndex.h"
 #include "FlatKeyMap.h"
 #include "ScanBlockMap.h"
 #include "cndt_octomap/LocalNdtGrid.h"
@@ -86,7 +84,6 @@ struct CellUpdate {
   uint64_t morton = 0;
   ClusteredNdtOcTreeNode* node = nullptr;  ///< the payload cell before this scan, if any
   octomap::OcTreeKey key;
-  bool via_cluster_only = false;   ///< not observed: updated through its cluster
   // Set by the cluster step for members (the counts feed the membership
   // test before the update is applied):
   bool counts_given = false;
@@ -103,6 +100,10 @@ struct CellUpdate {
 };
 static_assert(sizeof(CellUpdate) == 64, "CellUpdate is meant to fill one cache line");
 
+/// The update of `key` in a scan's list sorted by Morton code, if it has one
+/// (binary search).
+const CellUpdate* findCellUpdate(const std::vector<CellUpdate>& updates, const octomap::OcTreeKey& key);
+
 class NdtUpdate {
  public:
   explicit NdtUpdate(ClusteredNdtOcTree& tree);
@@ -118,23 +119,19 @@ class NdtUpdate {
   void runOctoMapLabelled(const octomap::Pointcloud& points, const uint32_t* labels,
                           const octomap::point3d& origin, double maxrange);
 
-  /// The update of `key` in this scan, if it has one (binary search).
-  const CellUpdate* findUpdate(const octomap::OcTreeKey& key) const;
-
   /// Recomputes every cell's regularised inverse covariance (settings changed).
   static void refreshAllGaussians(ClusteredNdtOcTree& tree);
-  /// Recomputes one cell's derived Gaussian state from its moments.
-  static void refreshGaussian(const NdtSensorModel& model, NdtCell& cell);
-  /// Removes a payload cell from the cell index and its cluster and clears
-  /// its payload (the node itself stays).
-  static void forgetCell(ClusteredNdtOcTree& tree, const octomap::OcTreeKey& key);
 
  private:
   enum class Clamp { Ndt, OctoMap };
 
-  friend class ClusterUpdate;
+  void runSteps(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
+                double maxrange);
+  void buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
+                     double maxrange, LocalNdtGrid& grid);
   void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
-  void gatherUpdates(const LocalNdtGrid& grid);
+  void prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of);
+  void collectCellEvidence(const LocalNdtGrid& grid);
   struct ApplyResult;
   struct ApplyTask {
     ClusteredNdtOcTreeNode* node;
@@ -144,7 +141,7 @@ class NdtUpdate {
     CellUpdate* end;
   };
   /// Applies updates_, then the cluster step's via-cluster updates.
-  void applyUpdates(const LocalNdtGrid& grid, Clamp clamp);
+  void writeToTree(const LocalNdtGrid& grid, Clamp clamp);
   void applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& grid, Clamp clamp);
   void applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool just_created,
                    CellUpdate* begin, CellUpdate* end, const LocalNdtGrid& grid, Clamp clamp,
