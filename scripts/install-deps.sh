@@ -18,8 +18,6 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   gnuplot-nox
-  # DUFOMap's UFOMap headers, for the peer benchmark (scripts/bench-peers.sh)
-  liblz4-dev liblzf-dev
   # the viewer's browser tests: headless Chromium, driven from Python's standard library
   chromium python3
 )
