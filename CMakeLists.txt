@@ -82,3 +82,10 @@ install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomapConfig.cmake"
   "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomapConfigVersion.cmake"
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cndt_octomap)
+# For pkg-config users (`pkg-config --cflags --libs cndt_octomap`): the core
+# library. The file names its paths relative to itself, so an installed tree
+# can be moved (or installed with --prefix) and still be found.
+file(RELATIVE_PATH CNDT_PC_RELATIVE_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" CNDT_PC_RELATIVE_PREFIX "${CNDT_PC_RELATIVE_PREFIX}")
+configure_file(cmake/cndt_octomap.pc.in "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomap.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomap.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
