@@ -25,6 +25,7 @@ add_executable(cndt
   cndt/SettingsText.cpp
   cndt/options/ClusteringOptions.cpp
   cndt/options/FrameRange.cpp
+  cndt/options/NumberChecks.cpp
   cndt/options/SensorModelOptions.cpp
   cndt/options/ThreadOptions.cpp
   # subcommands, one file each

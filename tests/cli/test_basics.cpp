@@ -91,6 +91,40 @@ TEST(CliBasics, OutOfRangeSettingIsAUsageErrorNamingIt) {
   EXPECT_TRUE(filesIn(dir.path().string()).empty());
 }
 
+// Numbers out of range or not numbers at all are named in the user's terms.
+TEST(CliBasics, NumberMessagesSayWhatIsWrong) {
+  TempDir dir;
+  const RunResult zero = runCndt({"map", kittiTiny(), "-o", dir.file("m.ot"), "-r", "0"});
+  EXPECT_EQ(zero.exit_code, 2) << describe(zero);
+  EXPECT_NE(zero.err.find("must be a number greater than 0"), std::string::npos) << zero.err;
+  EXPECT_EQ(zero.err.find("1797693"), std::string::npos) << zero.err;  // not the largest double in full
+  const RunResult word = runCndt({"map", kittiTiny(), "-o", dir.file("m.ot"), "--threads", "two"});
+  EXPECT_EQ(word.exit_code, 2) << describe(word);
+  EXPECT_NE(word.err.find("'two' is not a whole number"), std::string::npos) << word.err;
+  const RunResult many = runCndt({"map", kittiTiny(), "-o", dir.file("m.ot"), "--threads", "5000"});
+  EXPECT_EQ(many.exit_code, 2) << describe(many);
+  EXPECT_NE(many.err.find("must be from 1 to 4096"), std::string::npos) << many.err;
+  const RunResult nan = runCndt({"eval", "dynamic", kittiTiny(), "-r", "nan"});
+  EXPECT_EQ(nan.exit_code, 2) << describe(nan);
+  EXPECT_NE(nan.err.find("must be a number greater than 0"), std::string::npos) << nan.err;
+  // The --frames placeholder once, not twice.
+  for (const char* command : {"map", "localize"}) {
+    const std::string help = runCndt({command, "--help"}).out;
+    EXPECT_NE(help.find("--frames FIRST:LAST[:STEP]"), std::string::npos) << command;
+    EXPECT_EQ(help.find("FIRST:LAST[:STEP]:FIRST"), std::string::npos) << command;
+  }
+}
+
+TEST(CliBasics, InfoSaysThatOnlyTheClusteredModeClusters) {
+  TempDir dir;
+  ASSERT_EQ(runCndt({"map", kittiTiny(), "--pose", "identity", "--mode", "octomap", "-o", dir.file("o.ot")}).exit_code,
+            0);
+  ASSERT_EQ(runCndt({"map", kittiTiny(), "--pose", "identity", "-o", dir.file("c.ot")}).exit_code, 0);
+  EXPECT_NE(fieldOf(runCndt({"info", dir.file("o.ot")}).out, "clustering").find("off (octomap mode"),
+            std::string::npos);
+  EXPECT_EQ(fieldOf(runCndt({"info", dir.file("c.ot")}).out, "clustering").find("off"), std::string::npos);
+}
+
 TEST(CliBasics, LabelsPrintsTheBuiltInTable) {
   const RunResult r = runCndt({"labels", "--format", "tsv"});
   ASSERT_EQ(r.exit_code, 0) << describe(r);

@@ -32,6 +32,7 @@
 #include "cndt_octomap/eval/Spread.h"
 #include "cndt_octomap/io/Scan.h"
 #include "options/ClusteringOptions.h"
+#include "options/NumberChecks.h"
 #include "options/ScoringOptions.h"
 #include "options/SensorModelOptions.h"
 #include "options/ThreadOptions.h"
@@ -88,7 +89,7 @@ std::string variantHelp() {
 void addCommonOptions(CLI::App& app, CommonArguments& a) {
   app.add_option("--variants", a.variants, variantHelp())->delimiter(',')->type_name("SPEC,...")->capture_default_str();
   app.add_option("-r,--resolution", a.resolution_m, "Edge of the finest cell (m)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->capture_default_str();
   app.add_option("--frames", a.frames,
                  "Scans of each sequence: 0-based positions FIRST to LAST inclusive (clipped to the "

@@ -38,7 +38,11 @@ int runInfo(const InfoArguments& a) {
   out << "scans inserted:     " << tree->scanCount() << "\n";
   out << "sensor model:       " << describeSensorModel(tree->getSensorModel()) << "\n";
   out << "octomap model:      " << describeOctoMapModel(*tree) << "\n";
-  out << "clustering:         " << describeClustering(tree->getClusteringSettings()) << "\n";
+  // Only c-ndt-om clusters; the saved settings of another mode say nothing.
+  if (tree->getUpdateMode() == UpdateMode::ClusteredNdtOm)
+    out << "clustering:         " << describeClustering(tree->getClusteringSettings()) << "\n";
+  else
+    out << "clustering:         off (" << toString(tree->getUpdateMode()) << " mode has no clusters)\n";
   out << "nodes:              " << s.nodes << "\n";
   out << "leaves:             " << s.leaves << " (" << s.occupied_leaves << " occupied, " << s.free_leaves
       << " free)\n";

@@ -31,6 +31,7 @@
 #include "cndt_octomap/localization/Odometry.h"
 #include "cndt_octomap/localization/TumTrajectory.h"
 #include "options/FrameRange.h"
+#include "options/NumberChecks.h"
 #include "options/ThreadOptions.h"
 
 namespace cndt::cli {
@@ -332,7 +333,7 @@ CommandRunner setupLocalize(CLI::App& app) {
       ->description("Scans of SEQUENCE to localize: 0-based positions, FIRST to LAST inclusive, every STEP-th "
                     "(default: all scans)");
   app.add_option("--lost-threshold", a->lost_threshold_m, "A scan whose 2D error exceeds this is lost (m)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->capture_default_str();
   app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
   a->threads.addTo(app);
@@ -387,7 +388,7 @@ CommandRunner setupLocalize(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   filter->add_option("--d2", f.d2, "d2 of the score: scale of the Mahalanobis distance l")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->capture_default_str();
   filter->add_option("--resample-threshold", f.resample_threshold,
                      "Resample when the effective sample size falls below this fraction of N")
@@ -400,7 +401,7 @@ CommandRunner setupLocalize(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   filter->add_option("--max-range", f.max_range_m, "Scan points farther from the sensor are dropped (m)")
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->capture_default_str();
 
   CLI::App* motion = app.add_option_group(

@@ -26,6 +26,7 @@
 #include "cndt_octomap/registration/PoseRefiner.h"
 #include "options/ClusteringOptions.h"
 #include "options/FrameRange.h"
+#include "options/NumberChecks.h"
 #include "options/SensorModelOptions.h"
 #include "options/ThreadOptions.h"
 
@@ -270,7 +271,7 @@ void addBuildOptions(CLI::App& app, MapArguments* a, bool cleaning_default) {
   a->resolution_option = app.add_option("-r,--resolution", a->resolution_m,
                                         "Edge of the finest cell (m). With --update: the map's own, which "
                                         "cannot change")
-                             ->check(CLI::PositiveNumber)
+                             ->check(positiveNumber())
                              ->capture_default_str();
   a->frames.addTo(app);
   app.add_option("--pose", a->pose,

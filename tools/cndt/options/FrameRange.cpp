@@ -39,7 +39,7 @@ void FrameRangeOption::addTo(CLI::App& app) {
                       Range range;
                       return parseRange(text, range);
                     },
-                    "FIRST:LAST[:STEP]")
+                    "")
                 ->default_str("");
 }
 

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "NumberChecks.h"
+
 #include <algorithm>
 #include <thread>
 
@@ -14,7 +16,7 @@ void ThreadOptions::addTo(CLI::App& app) {
   app.add_option("--threads", threads_,
                  "Threads for the map update (default: all cores, " + std::to_string(threads_) +
                      " here); the map does not depend on it")
-      ->check(CLI::Range(1u, 4096u))
+      ->check(wholeNumberIn(1, 4096))
       ->default_str("all cores");
 }
 
