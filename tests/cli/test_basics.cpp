@@ -115,6 +115,15 @@ TEST(CliBasics, NumberMessagesSayWhatIsWrong) {
   }
 }
 
+TEST(CliBasics, HelpMentionsOnlyOptionsTheCommandHas) {
+  for (const char* kind : {"dynamic", "lifelong"}) {
+    const RunResult r = runCndt({"eval", kind, "--help"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.out.find("--update"), std::string::npos) << "eval " << kind << ":\n" << r.out;
+  }
+  EXPECT_NE(runCndt({"map", "--help"}).out.find("With --update the map's saved values"), std::string::npos);
+}
+
 TEST(CliBasics, InfoSaysThatOnlyTheClusteredModeClusters) {
   TempDir dir;
   ASSERT_EQ(runCndt({"map", kittiTiny(), "--pose", "identity", "--mode", "octomap", "-o", dir.file("o.ot")}).exit_code,

@@ -148,10 +148,11 @@ TEST(LocalizeCommand, BadInputsAreReported) {
   RunResult r = runCndt(args);
   EXPECT_EQ(r.exit_code, 1) << describe(r);
   EXPECT_NE(r.err.find("junk.ot"), std::string::npos) << r.err;
-  // A missing map is a bad command line.
+  // A missing map is an input error, as for `cndt info` and `cndt map --update`.
   args[2] = out.file("missing.ot");
   r = runCndt(args);
-  EXPECT_EQ(r.exit_code, 2) << describe(r);
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("missing.ot"), std::string::npos) << r.err;
   // An output folder that does not exist: refused before any work.
   r = runCndt(localizeArgs(out.file("no/such/folder/traj.txt")));
   EXPECT_EQ(r.exit_code, 1) << describe(r);

@@ -108,8 +108,8 @@ void addCommonOptions(CLI::App& app, CommonArguments& a) {
   app.add_option("--csv", a.csv, "Write the per-run results here (CSV; more files beside it, see below)")
       ->type_name("FILE.csv");
   app.add_flag("-q,--quiet", a.quiet, "No progress output (the table still goes to stdout)");
-  a.sensor.addTo(app);
-  a.clustering.addTo(app);
+  a.sensor.addTo(app, false);  // eval builds every map anew: no --update
+  a.clustering.addTo(app, false);
 }
 
 eval::ScanSelection parseFrames(const std::string& text) {

@@ -315,8 +315,7 @@ CommandRunner setupLocalize(CLI::App& app) {
   app.add_option("--map", a->map, "The map to localize in (.ot written by `cndt map`); only its occupied "
                                   "cells with a Gaussian are used")
       ->required()
-      ->type_name("MAP.ot")
-      ->check(CLI::ExistingFile);
+      ->type_name("MAP.ot");  // a missing file is an input error (exit 1), as for every command
   app.add_option("-o,--output", a->output,
                  "The estimated trajectory (TUM format: timestamp tx ty tz qx qy qz qw, LiDAR pose in the map "
                  "frame; timestamps from times.txt, else frame / 10 Hz)")
@@ -345,8 +344,7 @@ CommandRunner setupLocalize(CLI::App& app) {
   odo->add_option("--odometry", a->odometry_file,
                   "Odometry poses from a file (TUM format, one pose per scan of SEQUENCE in order, any frame "
                   "aligned with gravity). Default: simulated from the sequence's poses with the noise below")
-      ->type_name("ODOM.txt")
-      ->check(CLI::ExistingFile);
+      ->type_name("ODOM.txt");
   odo->add_option("--odom-noise-trans", a->odometry_noise.translation_per_m,
                   "Simulated odometry: std of the x and y error of each increment per metre travelled (m/m)")
       ->check(CLI::NonNegativeNumber)

@@ -48,10 +48,11 @@ void ClusteringOptions::bind(CLI::App& group, const std::string& name, T Cluster
                        }});
 }
 
-void ClusteringOptions::addTo(CLI::App& app) {
+void ClusteringOptions::addTo(CLI::App& app, bool continues_maps) {
   CLI::App& g = *app.add_option_group(
       "Clustering (c-ndt-om)",
-      "Object clusters and membership. With --update the map's saved values are kept unless given here.");
+      std::string("Object clusters and membership.") +
+          (continues_maps ? " With --update the map's saved values are kept unless given here." : ""));
   flags_.push_back(g.add_flag("--no-clustering", no_clustering_,
                               "No clusters: c-ndt-om then gives exactly the ndt-om map (default: clustering on)"));
   flags_.push_back(g.add_flag("--instance-aware", instance_aware_,

@@ -18,7 +18,8 @@ namespace cndt::cli {
 
 class ClusteringOptions {
  public:
-  void addTo(CLI::App& app);
+  /// `continues_maps`: the command has --update (its help says how it applies).
+  void addTo(CLI::App& app, bool continues_maps = true);
   /// Throws UsageError for an unknown class name or a value out of range.
   ClusteringSettings apply(const ClusteringSettings& base) const;
   bool anyGiven() const;

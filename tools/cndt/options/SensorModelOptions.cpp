@@ -37,10 +37,11 @@ void SensorModelOptions::bind(CLI::App& group, const std::string& name, T NdtSen
                        }});
 }
 
-void SensorModelOptions::addTo(CLI::App& app) {
+void SensorModelOptions::addTo(CLI::App& app, bool continues_maps) {
   CLI::App& g = *app.add_option_group(
       "Sensor model (ndt-om, c-ndt-om; the ranges apply in every mode)",
-      "NDT-OM's per-scan evidence. With --update the map's saved values are kept unless given here.");
+      std::string("NDT-OM's per-scan evidence.") +
+          (continues_maps ? " With --update the map's saved values are kept unless given here." : ""));
   g.add_flag("--paper", paper_,
                              "Start from the reference's experiment settings (symmetric log-odds clamp "
                              "+-255) instead of this command's defaults; options below still override");

@@ -25,7 +25,8 @@ class SensorModelOptions {
  public:
   /// Declares the options in an option group of `app`. The object must
   /// outlive parsing (CLI11 writes into it).
-  void addTo(CLI::App& app);
+  /// `continues_maps`: the command has --update (its help says how it applies).
+  void addTo(CLI::App& app, bool continues_maps = true);
   /// `base` (or paper() under --paper) with the given options applied;
   /// throws UsageError if the result is out of range.
   NdtSensorModel apply(const NdtSensorModel& base) const;
