@@ -151,41 +151,15 @@ void resetRayScratch(RayScratch& s) {
   s.last_block = nullptr;
 }
 
-// A thread's table becomes a list of records in Morton order, sorted on
-// that thread: its blocks are sorted by the Morton code of the block (a
-// voxel's code is its block's, shifted, with the child index below), then
-// read out child by child. The lists are merged in collectCellEvidence.
-void sortRayEvidence(RayScratch& s) {
+// A thread's blocks in Morton order of the block, sorted on that thread;
+// step 3 merges the threads' tables in collectCellEvidence.
+void sortRayBlocks(RayScratch& s) {
   s.block_order.clear();
   s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
     s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
   });
   detail::radixSortByKey(s.block_order, s.block_order_scratch,
                          [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
-  s.evidence.clear();
-  detail::reserveWithHeadroom(s.evidence, 3 * s.block_order.size());
-  for (const RayScratch::BlockRef& ref : s.block_order) {
-    const octomap::OcTreeKey base = detail::unpackKey(ref.block->tagged & BlockMap::kKeyMask);
-    for (unsigned child = 0; child < 8; ++child) {
-      const TraversalEntry& e = ref.block->entries[child];
-      if (e.pass == TraversalEntry::kUnvisited) continue;
-      const octomap::OcTreeKey key(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
-                                   static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
-                                   static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
-      RayEvidence r;
-      r.packed_key = detail::packKey(key);
-      r.morton = (ref.morton << 3) | child;
-      r.miss_points = e.miss_points;
-      if (e.pass >= 0) {
-        const PassRecord& p = s.passes[static_cast<size_t>(e.pass)];
-        r.node = p.node;
-        r.pass_fx = p.pass_fx;
-        r.decisive_fx = p.decisive_fx;
-        r.decisive_rays = p.decisive_rays;
-      }
-      s.evidence.push_back(r);
-    }
-  }
 }
 
 }  // namespace
@@ -218,7 +192,7 @@ void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMa
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
   auto& internals = *tree_.internals_;
-  internals.evidence.clear();
+  internals.ray_tables.clear();
   octomap::OcTreeKey origin_key;
   if (!tree_.coordToKeyChecked(origin_pt, origin_key)) return;  // origin outside the key space
   const NdtSensorModel& model = tree_.sensor_model_;
@@ -251,10 +225,10 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
     for (RayScratch& s : internals.thread_rays)
       if (s.traversed > 0) used.push_back(&s);
   }
-  parallelFor(used.size(), 1, [&](size_t i) { sortRayEvidence(*used[i]); });
+  parallelFor(used.size(), 1, [&](size_t i) { sortRayBlocks(*used[i]); });
   for (RayScratch* s : used) {
     stats_.traversed_cells += s->traversed;
-    internals.evidence.push_back(&s->evidence);
+    internals.ray_tables.push_back(s);
   }
 }
 
@@ -262,72 +236,137 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
 
 namespace {
 
-size_t lowerBound(const std::vector<RayEvidence>& l, uint64_t m) {
-  return static_cast<size_t>(
-      std::lower_bound(l.begin(), l.end(), m, [](const RayEvidence& r, uint64_t v) { return r.morton < v; }) -
-      l.begin());
-}
+// A position in one thread's table walked in Morton order: block b of its
+// sorted blocks, child c, as b * 8 + c. Every listed block has at least one
+// visited voxel (a block is created by a visit).
+class TableCursor {
+ public:
+  explicit TableCursor(const RayScratch& t) : t_(&t), end_(8 * t.block_order.size()) {}
 
-// One Morton range of step 3: the threads' ray records of the range merged
+  /// The first visited voxel with a Morton code >= m.
+  size_t lowerBound(uint64_t m) const {
+    const auto& blocks = t_->block_order;
+    const auto it = std::lower_bound(blocks.begin(), blocks.end(), m >> 3,
+                                     [](const RayScratch::BlockRef& r, uint64_t v) { return r.morton < v; });
+    const size_t b = static_cast<size_t>(it - blocks.begin());
+    return visitedFrom(8 * b + ((b < blocks.size() && blocks[b].morton == (m >> 3)) ? (m & 7u) : 0u));
+  }
+  /// The first visited voxel at or after pos (end() if none).
+  size_t visitedFrom(size_t pos) const {
+    for (; pos < end_; ++pos)
+      if (entry(pos).pass != TraversalEntry::kUnvisited) return pos;
+    return end_;
+  }
+  size_t end() const { return end_; }
+  uint64_t morton(size_t pos) const { return (t_->block_order[pos >> 3].morton << 3) | (pos & 7u); }
+  const TraversalEntry& entry(size_t pos) const { return t_->block_order[pos >> 3].block->entries[pos & 7u]; }
+  const PassRecord* pass(const TraversalEntry& e) const {
+    return e.pass >= 0 ? &t_->passes[static_cast<size_t>(e.pass)] : nullptr;
+  }
+  octomap::OcTreeKey key(size_t pos) const {
+    const octomap::OcTreeKey base = detail::unpackKey(t_->block_order[pos >> 3].block->tagged & BlockMap::kKeyMask);
+    const unsigned child = pos & 7u;
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
+                              static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
+                              static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
+  }
+
+ private:
+  const RayScratch* t_;
+  size_t end_;
+};
+
+// One Morton range of step 3: the threads' ray tables over the range merged
 // with its local cells (the hits), one CellUpdate per cell, in order.
 struct EvidenceMerge {
   const LocalNdtGrid& grid;
-  const std::vector<const std::vector<RayEvidence>*>& lists;  // per thread, Morton order
-  const std::vector<uint64_t>& cell_morton;                   // of the local cells
+  const std::vector<TableCursor>& tables;   // per thread that cast rays
+  const std::vector<uint64_t>& cell_morton;  // of the local cells
   const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
   double logit_hit, logit_miss;
 
-  void mergeRange(uint64_t m_first, uint64_t m_next, bool last, std::vector<CellUpdate>& part) const {
-    part.clear();
-    const size_t n_lists = lists.size();
-    std::vector<size_t> e(n_lists), e_end(n_lists);
-    size_t records = 0;
-    for (size_t l = 0; l < n_lists; ++l) {
-      e[l] = lowerBound(*lists[l], m_first);
-      e_end[l] = last ? lists[l]->size() : lowerBound(*lists[l], m_next);
-      records += e_end[l] - e[l];
+  // Where the range [m_first, m_next) starts and ends in every table and in
+  // the local cells (the upper bound of the cells it yields is the sum).
+  struct Range {
+    std::vector<size_t> e, e_end;
+    size_t c = 0, c_end = 0;
+    size_t bound() const {
+      size_t n = c_end - c;
+      for (size_t l = 0; l < e.size(); ++l) n += (e_end[l] - e[l]);  // positions, >= voxels
+      return n;
+    }
+  };
+  Range range(uint64_t m_first, uint64_t m_next, bool last) const {
+    Range r;
+    r.e.resize(tables.size());
+    r.e_end.resize(tables.size());
+    for (size_t l = 0; l < tables.size(); ++l) {
+      r.e[l] = tables[l].lowerBound(m_first);
+      r.e_end[l] = last ? tables[l].end() : tables[l].lowerBound(m_next);
     }
     auto cellBound = [&](uint64_t m) {
       return static_cast<size_t>(std::lower_bound(cell_morton.begin(), cell_morton.end(), m) - cell_morton.begin());
     };
-    size_t c = cellBound(m_first);
-    const size_t c_end = last ? grid.cells.size() : cellBound(m_next);
-    detail::reserveWithHeadroom(part, records + (c_end - c));
-    for (;;) {
-      uint64_t m = c < c_end ? cell_morton[c] : ~0ull;
-      for (size_t l = 0; l < n_lists; ++l)
-        if (e[l] < e_end[l]) m = std::min(m, (*lists[l])[e[l]].morton);
-      if (m == ~0ull) break;  // 48-bit codes: never a real one
-      part.push_back(cellUpdate(m, e, e_end, c, c_end));
-    }
+    r.c = cellBound(m_first);
+    r.c_end = last ? grid.cells.size() : cellBound(m_next);
+    return r;
   }
 
-  // The update of the cell with Morton code m; advances the list cursors
+  // The smallest Morton code left in the range, or ~0 when it is done
+  // (48-bit codes: never a real one).
+  uint64_t next(const Range& r) const {
+    uint64_t m = r.c < r.c_end ? cell_morton[r.c] : ~0ull;
+    for (size_t l = 0; l < tables.size(); ++l)
+      if (r.e[l] < r.e_end[l]) m = std::min(m, tables[l].morton(r.e[l]));
+    return m;
+  }
+
+  /// Calls emit(update) for every cell of the range, in Morton order.
+  template <typename Emit>
+  void mergeRange(Range r, Emit&& emit) const {
+    for (uint64_t m = next(r); m != ~0ull; m = next(r)) emit(cellUpdate(m, r));
+  }
+  /// The number of cells of the range (what mergeRange would emit).
+  size_t countRange(Range r) const {
+    size_t n = 0;
+    for (uint64_t m = next(r); m != ~0ull; m = next(r)) {
+      for (size_t l = 0; l < tables.size(); ++l)
+        if (r.e[l] < r.e_end[l] && tables[l].morton(r.e[l]) == m) r.e[l] = tables[l].visitedFrom(r.e[l] + 1);
+      if (r.c < r.c_end && cell_morton[r.c] == m) ++r.c;
+      ++n;
+    }
+    return n;
+  }
+
+  // The update of the cell with Morton code m; advances the table cursors
   // and the local-cell cursor past it.
-  CellUpdate cellUpdate(uint64_t m, std::vector<size_t>& e, const std::vector<size_t>& e_end, size_t& c,
-                        size_t c_end) const {
+  CellUpdate cellUpdate(uint64_t m, Range& r) const {
     CellUpdate u;
     u.morton = m;
     int64_t pass_fx = 0, decisive_fx = 0;
     uint64_t miss_points = 0;
     bool have_node = false;
     // Integer sums: the same whichever thread saw which part of a cell.
-    for (size_t l = 0; l < lists.size(); ++l) {
-      if (e[l] == e_end[l] || (*lists[l])[e[l]].morton != m) continue;
-      const RayEvidence& r = (*lists[l])[e[l]++];
-      u.key = detail::unpackKey(r.packed_key);
-      pass_fx += r.pass_fx;
-      decisive_fx += r.decisive_fx;
-      miss_points += r.miss_points;
-      u.decisive_rays += r.decisive_rays;
-      if (r.node) u.node = r.node;
+    for (size_t l = 0; l < tables.size(); ++l) {
+      const TableCursor& t = tables[l];
+      if (r.e[l] == r.e_end[l] || t.morton(r.e[l]) != m) continue;
+      const TraversalEntry& e = t.entry(r.e[l]);
+      u.key = t.key(r.e[l]);
+      r.e[l] = t.visitedFrom(r.e[l] + 1);
+      miss_points += e.miss_points;
+      if (const PassRecord* p = t.pass(e)) {
+        pass_fx += p->pass_fx;
+        decisive_fx += p->decisive_fx;
+        u.decisive_rays += p->decisive_rays;
+        if (p->node) u.node = p->node;
+      }
       have_node = true;  // the ray step looked the cell up
     }
-    if (c < c_end && cell_morton[c] == m) {
-      u.key = grid.cells[c].key;
-      u.local_cell = static_cast<int32_t>(c);
-      u.hit_log_odds = static_cast<float>(grid.cells[c].count * logit_hit);
-      ++c;
+    if (r.c < r.c_end && cell_morton[r.c] == m) {
+      u.key = grid.cells[r.c].key;
+      u.local_cell = static_cast<int32_t>(r.c);
+      u.hit_log_odds = static_cast<float>(grid.cells[r.c].count * logit_hit);
+      ++r.c;
     }
     if (!have_node) {
       auto* const* node = index.find(detail::packKey(u.key));
@@ -343,29 +382,44 @@ struct EvidenceMerge {
 
 void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   const NdtSensorModel& model = tree_.sensor_model_;
-  // One list of ray evidence per thread that cast rays, each in Morton
-  // order; a cell appears at most once per list.
-  const std::vector<const std::vector<RayEvidence>*>& lists = tree_.internals_->evidence;
+  // The ray table of every thread that cast rays, each walked in Morton
+  // order; a cell appears at most once per table.
+  std::vector<TableCursor> tables;
+  for (const RayScratch* t : tree_.internals_->ray_tables) tables.emplace_back(*t);
   std::vector<uint64_t> cell_morton(grid.cells.size());
   for (size_t c = 0; c < grid.cells.size(); ++c) cell_morton[c] = mortonCode(grid.cells[c].key);
-  const EvidenceMerge merge{grid, lists, cell_morton, tree_.internals_->cells, logit(model.prob_hit),
+  const EvidenceMerge merge{grid, tables, cell_morton, tree_.internals_->cells, logit(model.prob_hit),
                             logit(model.prob_miss)};
 
+  // One thread: a single pass straight into the list.
+  if (tree_.threads_ <= 1) {
+    const EvidenceMerge::Range all = merge.range(0, ~0ull, true);
+    updates_.clear();
+    detail::reserveWithHeadroom(updates_, all.bound());
+    merge.mergeRange(all, [&](const CellUpdate& u) { updates_.push_back(u); });
+    return;
+  }
   // Parts: Morton ranges [m_begin[p], m_begin[p + 1]), bounded by quantiles
-  // of the longest list; concatenated in order, the parts are sorted.
-  const size_t parts = tree_.threads_ <= 1 ? 1 : tuning::kPartsPerThread * tree_.threads_;
+  // of the longest table; concatenated in order, the parts are sorted. Each
+  // part is counted first, then written in place, so the list is built
+  // once, without a copy per part.
+  const size_t parts = tuning::kPartsPerThread * tree_.threads_;
   std::vector<uint64_t> m_begin(parts + 1, ~0ull);
   m_begin[0] = 0;
-  const std::vector<RayEvidence>* longest = nullptr;
-  for (const auto* l : lists)
-    if (!longest || l->size() > longest->size()) longest = l;
+  const RayScratch* longest = nullptr;
+  for (const RayScratch* t : tree_.internals_->ray_tables)
+    if (!longest || t->block_order.size() > longest->block_order.size()) longest = t;
   for (size_t p = 1; p < parts; ++p)
-    m_begin[p] = longest && !longest->empty() ? (*longest)[p * longest->size() / parts].morton : ~0ull;
-  std::vector<std::vector<CellUpdate>>& out = tree_.internals_->update_parts;
-  out.resize(parts);
-  parallelFor(parts, 1, [&](size_t p) { merge.mergeRange(m_begin[p], m_begin[p + 1], p + 1 == parts, out[p]); });
+    m_begin[p] = longest && !longest->block_order.empty()
+                     ? longest->block_order[p * longest->block_order.size() / parts].morton << 3
+                     : ~0ull;
+  std::vector<size_t>& sizes = tree_.internals_->update_part_sizes;
+  sizes.assign(parts, 0);
+  parallelFor(parts, 1, [&](size_t p) {
+    sizes[p] = merge.countRange(merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts));
+  });
   std::vector<size_t> offset(parts + 1, 0);
-  for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + out[p].size();
+  for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + sizes[p];
   // Every slot is overwritten, so only slots beyond the last scan's are
   // initialised (clearing first would write the whole list twice).
   if (updates_.capacity() < offset.back()) {
@@ -374,7 +428,9 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   }
   updates_.resize(offset.back());
   parallelFor(parts, 1, [&](size_t p) {
-    std::copy(out[p].begin(), out[p].end(), updates_.begin() + static_cast<std::ptrdiff_t>(offset[p]));
+    CellUpdate* out = updates_.data() + offset[p];
+    merge.mergeRange(merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts),
+                     [&](const CellUpdate& u) { *out++ = u; });
   });
 }
 

@@ -46,16 +46,11 @@ struct PassRecord {
   uint32_t decisive_rays = 0;
 };
 
-/// A cell's ray evidence from one thread, sortable by Morton code.
-struct RayEvidence {
-  uint64_t morton = 0;
-  uint64_t packed_key = 0;
-  int64_t pass_fx = 0, decisive_fx = 0;
-  ClusteredNdtOcTreeNode* node = nullptr;
-  uint32_t miss_points = 0, decisive_rays = 0;
-};
-
-/// One thread's ray tables, kept from scan to scan.
+/// One thread's ray tables, kept from scan to scan. After the rays, its
+/// blocks are listed in Morton order (`block_order`) and the table itself is
+/// what step 3 reads: a voxel's Morton code is its block's, shifted, with
+/// the child index below, so walking the sorted blocks child by child visits
+/// the thread's voxels in Morton order without a copy of them.
 struct RayScratch {
   struct BlockRef {
     uint64_t morton;  ///< of the block (a key with every coordinate halved)
@@ -64,7 +59,6 @@ struct RayScratch {
   detail::ScanBlockMap<TraversalEntry> map;
   std::vector<PassRecord> passes;
   std::vector<BlockRef> block_order, block_order_scratch;
-  std::vector<RayEvidence> evidence;  ///< this thread's table as records, in Morton order
   size_t traversed = 0;
   // The block of the last voxel visited: most steps of a ray stay in it.
   detail::ScanBlockMap<TraversalEntry>::Block* last_block = nullptr;

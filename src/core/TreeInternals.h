@@ -28,13 +28,13 @@ struct ClusteredNdtOcTree::Internals {
   LocalGridWorkspace grid_workspace;
   RayScratch serial_rays;
   tbb::enumerable_thread_specific<RayScratch> thread_rays;
-  std::vector<const std::vector<RayEvidence>*> evidence;  // each casting thread's records
+  std::vector<const RayScratch*> ray_tables;  // the tables of the threads that cast rays
   std::vector<ScanGaussian> scan_gaussians;
   std::vector<CellUpdate> updates;
   /// Members updated only through their cluster (not observed), in Morton
   /// order; applied after `updates`.
   std::vector<CellUpdate> via_cluster_updates, via_cluster_scratch;
-  std::vector<std::vector<CellUpdate>> update_parts;
+  std::vector<size_t> update_part_sizes;
 
   /// The task arena of `threads` threads (recreated when the count changes):
   /// the thread count is this tree's setting, never a process-wide one.
