@@ -13,6 +13,9 @@ option(CNDT_BUILD_BENCHMARKS "Build the benchmarks in bench/ (Google Benchmark)"
 option(CNDT_BUILD_TOOLS "Build the cndt command" ON)
 option(CNDT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(CNDT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang; see scripts/fuzz.sh)" OFF)
+set(CNDT_BUILD_PYTHON "AUTO" CACHE STRING
+    "Build the cndt_octomap Python module: AUTO (when Python 3, numpy and pybind11 are found), ON, OFF")
+set_property(CACHE CNDT_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 set(CNDT_SKIP_MODULES "" CACHE STRING "Modules (io, sim, eval, localization) not to build, for partial builds")
 set(CNDT_SANITIZERS "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
@@ -51,6 +54,33 @@ add_subdirectory(src)
 
 if(CNDT_BUILD_TOOLS)
   add_subdirectory(tools)
+endif()
+
+# The Python module needs the io, sim, eval and registration modules.
+set(CNDT_PYTHON_ENABLED FALSE)
+if(NOT CNDT_BUILD_PYTHON STREQUAL "OFF")
+  include(CndtPython)
+  if(CNDT_SANITIZERS AND CNDT_BUILD_PYTHON STREQUAL "AUTO")
+    # An extension built with -fsanitize needs the sanitizer runtime
+    # preloaded into python; the sanitizer pass tests the C++ alone.
+    set(CNDT_PYTHON_FOUND FALSE)
+    set(CNDT_PYTHON_SKIPPED "not with CNDT_SANITIZERS (python would need the sanitizer runtime preloaded)")
+  endif()
+  if(CNDT_PYTHON_FOUND AND NOT CNDT_SKIP_MODULES)
+    set(CNDT_PYTHON_ENABLED TRUE)
+    add_subdirectory(python)
+    message(STATUS "cndt_octomap Python module: on (${Python3_EXECUTABLE}, pybind11 ${pybind11_VERSION})")
+  else()
+    if(CNDT_SKIP_MODULES)
+      set(CNDT_PYTHON_SKIPPED "CNDT_SKIP_MODULES leaves out modules it binds")
+    endif()
+    if(CNDT_BUILD_PYTHON STREQUAL "ON")
+      message(FATAL_ERROR "CNDT_BUILD_PYTHON=ON, but ${CNDT_PYTHON_SKIPPED}")
+    endif()
+    message(STATUS "cndt_octomap Python module: skipped, ${CNDT_PYTHON_SKIPPED} (-DCNDT_BUILD_PYTHON=OFF silences this)")
+  endif()
+else()
+  message(STATUS "cndt_octomap Python module: off (CNDT_BUILD_PYTHON=OFF)")
 endif()
 
 if(CNDT_BUILD_TESTS)

@@ -1,0 +1,46 @@
+# The Python module `cndt_octomap`: a package folder with the compiled
+# bindings (_core), __init__.py, the type stubs and py.typed. In the build
+# tree it lands in build/python/cndt_octomap/, so PYTHONPATH=build/python
+# imports it without installing; `cmake --install` puts the same folder
+# beside the library (lib/python3/dist-packages under the prefix).
+
+# No LTO (NO_EXTRAS): it doubles the build time for glue code whose speed does
+# not matter; the work is in the libraries.
+pybind11_add_module(cndt_octomap_python MODULE NO_EXTRAS
+  src/Module.cpp
+  src/Arrays.cpp
+  src/Errors.cpp
+  src/Settings.cpp
+  src/Tree.cpp
+  src/Queries.cpp
+  src/Readers.cpp
+  src/Simulator.cpp
+  src/Registration.cpp
+)
+target_link_libraries(cndt_octomap_python PRIVATE
+  cndt_octomap cndt_octomap_io cndt_octomap_sim cndt_octomap_eval cndt_octomap_registration)
+cndt_set_warnings(cndt_octomap_python)
+set(CNDT_PYTHON_PACKAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomap")
+set_target_properties(cndt_octomap_python PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY "${CNDT_PYTHON_PACKAGE_DIR}")
+
+# The pure-Python part beside the extension, refreshed on every build.
+set(python_files __init__.py __init__.pyi py.typed)
+foreach(f ${python_files})
+  add_custom_command(TARGET cndt_octomap_python POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different
+            "${CMAKE_CURRENT_SOURCE_DIR}/cndt_octomap/${f}" "${CNDT_PYTHON_PACKAGE_DIR}/${f}")
+endforeach()
+
+# Installed beside the library: PREFIX/lib/python3/dist-packages, Debian's
+# folder for modules of any Python 3 (PYTHONPATH or a .pth names it for
+# other prefixes). The rpath points the extension at PREFIX/lib.
+set(CNDT_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the cndt_octomap package, relative to the prefix")
+file(RELATIVE_PATH rpath_to_lib "/${CNDT_PYTHON_INSTALL_DIR}/cndt_octomap" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(cndt_octomap_python PROPERTIES INSTALL_RPATH "$ORIGIN/${rpath_to_lib}")
+install(TARGETS cndt_octomap_python LIBRARY DESTINATION "${CNDT_PYTHON_INSTALL_DIR}/cndt_octomap")
+foreach(f ${python_files})
+  install(FILES "cndt_octomap/${f}" DESTINATION "${CNDT_PYTHON_INSTALL_DIR}/cndt_octomap")
+endforeach()
