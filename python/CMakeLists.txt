@@ -20,6 +20,7 @@ pybind11_add_module(cndt_octomap_python MODULE NO_EXTRAS
 target_link_libraries(cndt_octomap_python PRIVATE
   cndt_octomap cndt_octomap_io cndt_octomap_sim cndt_octomap_eval cndt_octomap_registration)
 cndt_set_warnings(cndt_octomap_python)
+target_compile_definitions(cndt_octomap_python PRIVATE CNDT_VERSION="${PROJECT_VERSION}")
 set(CNDT_PYTHON_PACKAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/cndt_octomap")
 set_target_properties(cndt_octomap_python PROPERTIES
   OUTPUT_NAME _core

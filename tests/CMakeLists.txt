@@ -65,6 +65,11 @@ add_test(NAME Package.ConsumerProjectBuildsAgainstInstall
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(Package.ConsumerProjectBuildsAgainstInstall PROPERTIES TIMEOUT 600)
 
+# The Python module's pytest suites (when the module is built).
+if(CNDT_PYTHON_ENABLED)
+  add_subdirectory(python)
+endif()
+
 # Modules add their suites here.
 foreach(module io sim registration eval localization view cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST CNDT_SKIP_MODULES)

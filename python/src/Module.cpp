@@ -4,6 +4,7 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Bindings of the cndt_octomap C++ library (the Clustered NDT Occupancy Map)";
+  m.attr("__version__") = CNDT_VERSION;
   cndt::python::bindErrors(m);
   cndt::python::bindSettings(m);
   cndt::python::bindTree(m);
