@@ -20,6 +20,8 @@ packages=(
   gnuplot-nox
   # the viewer's browser tests: headless Chromium, driven from Python's standard library
   chromium python3
+  # the cndt_octomap Python module, its tests and example
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

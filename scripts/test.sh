@@ -28,12 +28,14 @@ echo "== Release suite passed after $(( $(date +%s) - start )) s"
 [ "$quick" -eq 1 ] && exit 0
 
 echo "== 2/2 AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+# The Python module and its tests run in step 1 only (an extension built
+# with -fsanitize needs the sanitizer runtime preloaded into python).
 # Warnings are errors in step 1 only: GCC 12's flow analysis under
 # -fsanitize reports false positives inside libstdc++ (-Wmaybe-uninitialized
 # in <regex>), which would fail the build for code that is not wrong.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
   -DCNDT_SANITIZERS=address,undefined \
-  -DCNDT_BUILD_BENCHMARKS=OFF -DCNDT_WARNINGS_AS_ERRORS=OFF
+  -DCNDT_BUILD_BENCHMARKS=OFF -DCNDT_WARNINGS_AS_ERRORS=OFF -DCNDT_BUILD_PYTHON=OFF
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

@@ -20,6 +20,8 @@ def python_map(sequence, resolution=0.6, model=None, labels=True, refine=False):
         if refiner:
             points, origin, pose, _ = refiner.refine(tree, points, origin, pose)
         tree.insert_point_cloud(points, origin, scan_labels)
+    if refiner:
+        assert refiner.scans_refined() >= 1, "the refinement was exercised"
     return tree
 
 
@@ -61,8 +63,8 @@ def test_python_map_is_byte_identical_to_cndt_map(tmp_path, cli, mode, args):
 def test_cleaning_map_with_pose_refinement_is_byte_identical(tmp_path, cli):
     sequence = data_path("kitti-raw-0005", "sequences", "00")
     cli_map = tmp_path / "cli.ot"
-    run_cli(cli, "map", sequence, "--frames", f"0:{FRAMES - 1}", "--cleaning", "-r", "0.4", "-q", "-o", cli_map)
-    tree = python_map(sequence, 0.4, cndt.NdtSensorModel.cleaning(), refine=True)
+    run_cli(cli, "map", sequence, "--frames", f"0:{FRAMES - 1}", "--cleaning", "-r", "0.6", "-q", "-o", cli_map)
+    tree = python_map(sequence, 0.6, cndt.NdtSensorModel.cleaning(), refine=True)
     assert tree.to_bytes() == cli_map.read_bytes()
 
 
