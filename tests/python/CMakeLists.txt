@@ -19,3 +19,8 @@ foreach(suite test_tree test_errors test_kitti test_simulator test_example)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;CNDT_DATA_DIR=${CNDT_DATA_DIR};CNDT_CLI=${cndt_cli};CNDT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 300)
 endforeach()
+
+add_test(NAME Python.InstalledPackageImports
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/installed-work
+    "-DPYTHON=${Python3_EXECUTABLE}" "-DPACKAGE_DIR=${CNDT_PYTHON_INSTALL_DIR}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/installed.cmake)

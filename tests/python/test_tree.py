@@ -148,3 +148,42 @@ def test_scan_arrays_are_views_not_copies():
     assert np.shares_memory(a, b) and np.shares_memory(scan.labels, scan.labels)
     del scan
     assert np.isfinite(a).all(), "the view keeps its scan alive"
+
+
+def test_the_update_releases_the_gil():
+    # A Python thread counts while the main thread is inside insert_point_cloud: it can only run if the
+    # update let go of the GIL. A long switch interval keeps the interpreter from handing the GIL to the
+    # counter between the call's return and the reading of the count; the counter sleeps between ticks,
+    # which lets the main thread take the GIL back at once.
+    import sys
+    import threading
+    import time
+
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-15, 15, size=(60_000, 3)).astype(np.float32)
+    tree = cndt.ClusteredNdtOcTree(0.5)
+    ticks = [0]
+    stop = threading.Event()
+    started = threading.Event()
+
+    def count():
+        started.set()
+        while not stop.is_set():
+            ticks[0] += 1
+            time.sleep(0.0002)
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(30.0)
+    worker = threading.Thread(target=count)
+    try:
+        worker.start()
+        started.wait()
+        before = ticks[0]
+        tree.insert_point_cloud(points, (0, 0, 0))
+        during = ticks[0] - before
+    finally:
+        stop.set()
+        worker.join()
+        sys.setswitchinterval(interval)
+    assert tree.scan_count == 1
+    assert during > 0
