@@ -13,5 +13,6 @@ void bindQueries(pybind11::module_& m);
 void bindReaders(pybind11::module_& m);
 void bindSimulator(pybind11::module_& m);
 void bindRegistration(pybind11::module_& m);
+void bindExport(pybind11::module_& m);
 
 }  // namespace cndt::python

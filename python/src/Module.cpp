@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   cndt::python::bindReaders(m);
   cndt::python::bindSimulator(m);
   cndt::python::bindRegistration(m);
+  cndt::python::bindExport(m);
 }

@@ -187,3 +187,22 @@ def test_the_update_releases_the_gil():
         sys.setswitchinterval(interval)
     assert tree.scan_count == 1
     assert during > 0
+
+
+def test_exports_are_the_files_of_cndt_export(tmp_path, cli, box_scan):
+    from conftest import run_cli
+
+    points, labels, origin = box_scan
+    tree = cndt.ClusteredNdtOcTree(0.4)
+    tree.insert_point_cloud(points, origin, labels)
+    map_file = tmp_path / "map.ot"
+    tree.write(str(map_file))
+    for name, write in (("cells.pcd", cndt.write_cells_pcd), ("cells.ply", cndt.write_cells_ply)):
+        write(tree, str(tmp_path / ("py-" + name)))
+        run_cli(cli, "export", map_file, "-o", tmp_path / ("cli-" + name))
+        assert (tmp_path / ("py-" + name)).read_bytes() == (tmp_path / ("cli-" + name)).read_bytes()
+    cndt.write_color_octree(tree, str(tmp_path / "py-colors.ot"), "cluster")
+    run_cli(cli, "export", map_file, "-o", tmp_path / "cli-colors.ot", "--color", "cluster")
+    assert (tmp_path / "py-colors.ot").read_bytes() == (tmp_path / "cli-colors.ot").read_bytes()
+    with pytest.raises(ValueError, match="label"):
+        cndt.write_color_octree(tree, str(tmp_path / "x.ot"), "rainbow")
