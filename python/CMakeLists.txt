@@ -2,7 +2,7 @@
 # bindings (_core), __init__.py, the type stubs and py.typed. In the build
 # tree it lands in build/python/cndt_octomap/, so PYTHONPATH=build/python
 # imports it without installing; `cmake --install` puts the same folder
-# beside the library (lib/python3/dist-packages under the prefix).
+# beside the library (lib/python3.X/dist-packages under the prefix).
 
 # No LTO (NO_EXTRAS): it doubles the build time for glue code whose speed does
 # not matter; the work is in the libraries.
@@ -35,11 +35,17 @@ foreach(f ${python_files})
             "${CMAKE_CURRENT_SOURCE_DIR}/cndt_octomap/${f}" "${CNDT_PYTHON_PACKAGE_DIR}/${f}")
 endforeach()
 
-# Installed beside the library: PREFIX/lib/python3/dist-packages, Debian's
-# folder for modules of any Python 3 (PYTHONPATH or a .pth names it for
-# other prefixes). The rpath points the extension at PREFIX/lib.
-set(CNDT_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
-    "Where `cmake --install` puts the cndt_octomap package, relative to the prefix")
+# Installed beside the library: PREFIX/lib/python3.X/dist-packages where the
+# interpreter is Debian's (its sys.path holds that folder under /usr/local
+# and /usr, so the default prefix needs no PYTHONPATH), site-packages for
+# other builds of Python. The rpath points the extension at PREFIX/lib.
+if(Python3_SITEARCH MATCHES "dist-packages")
+  set(site_folder dist-packages)
+else()
+  set(site_folder site-packages)
+endif()
+set(CNDT_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${site_folder}"
+    CACHE STRING "Where `cmake --install` puts the cndt_octomap package, relative to the prefix")
 file(RELATIVE_PATH rpath_to_lib "/${CNDT_PYTHON_INSTALL_DIR}/cndt_octomap" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(cndt_octomap_python PROPERTIES INSTALL_RPATH "$ORIGIN/${rpath_to_lib}")
 install(TARGETS cndt_octomap_python LIBRARY DESTINATION "${CNDT_PYTHON_INSTALL_DIR}/cndt_octomap")
