@@ -24,7 +24,8 @@ def data_path(*parts: str) -> pathlib.Path:
 @pytest.fixture
 def cli() -> str:
     """The cndt command of the same build."""
-    path = os.environ.get("CNDT_CLI") or shutil.which("cndt")
+    # ctest names the build's own (empty when it has none); run by hand, the one on PATH.
+    path = os.environ["CNDT_CLI"] if "CNDT_CLI" in os.environ else shutil.which("cndt")
     if not path:
         pytest.skip("the cndt command was not built (CNDT_BUILD_TOOLS=OFF)")
     return path
