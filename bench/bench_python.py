@@ -85,7 +85,8 @@ def main() -> int:
     print(f"per scan (fastest round): python call {1e3 * sum(wall) / n:.2f} ms, C++ update "
           f"{1e3 * sum(inner) / n:.2f} ms, overhead {1e3 * sum(overhead) / n:.3f} ms "
           f"(median {1e3 * statistics.median(overhead):.3f} ms)")
-    print(f"python overhead / C++ update: {100.0 * sum(overhead) / sum(inner):.2f} %")
+    print(f"python overhead / C++ update: {100.0 * sum(overhead) / sum(inner):.2f} % in total, "
+          f"{100.0 * statistics.median(overhead) / statistics.median(inner):.2f} % per scan (medians)")
     print(f"python call / cndt map's update: {sum(wall) / best_cli:.3f} "
           f"({1e3 * sum(wall) / n:.2f} ms against {1e3 * best_cli / n:.2f} ms per scan)")
     return 0
