@@ -27,13 +27,18 @@ set_target_properties(cndt_octomap_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY "${CNDT_PYTHON_PACKAGE_DIR}")
 
-# The pure-Python part beside the extension, refreshed on every build.
+# The pure-Python part beside the extension, copied whenever it changes
+# (building the module builds it too).
 set(python_files __init__.py __init__.pyi py.typed)
+set(copied_files "")
 foreach(f ${python_files})
-  add_custom_command(TARGET cndt_octomap_python POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different
-            "${CMAKE_CURRENT_SOURCE_DIR}/cndt_octomap/${f}" "${CNDT_PYTHON_PACKAGE_DIR}/${f}")
+  add_custom_command(OUTPUT "${CNDT_PYTHON_PACKAGE_DIR}/${f}"
+    COMMAND ${CMAKE_COMMAND} -E copy "${CMAKE_CURRENT_SOURCE_DIR}/cndt_octomap/${f}" "${CNDT_PYTHON_PACKAGE_DIR}/${f}"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cndt_octomap/${f}")
+  list(APPEND copied_files "${CNDT_PYTHON_PACKAGE_DIR}/${f}")
 endforeach()
+add_custom_target(cndt_octomap_python_files ALL DEPENDS ${copied_files})
+add_dependencies(cndt_octomap_python cndt_octomap_python_files)
 
 # Installed beside the library: PREFIX/lib/python3.X/dist-packages where the
 # interpreter is Debian's (its sys.path holds that folder under /usr/local

@@ -19,7 +19,7 @@ from typing import Iterator, Optional, Tuple
 import numpy as np
 
 from ._core import *  # noqa: F401,F403  (the bindings are the public API)
-from ._core import KittiSequence, PcdSource, ScanSource, make_scenario, open_scan_source, simulate_scan
+from ._core import KittiSequence, PcdSource, Scenario, ScanSource, make_scenario, open_scan_source, simulate_scan
 
 ScanTuple = Tuple[np.ndarray, Optional[np.ndarray], np.ndarray]
 
@@ -52,7 +52,7 @@ def read_scans(path: str, use_labels: bool = True, pose: str = "source", start: 
     return _scans(open_scan_source(path, use_labels, pose), start, stop)
 
 
-def simulate_sequence(scenario: "Scenario", traversal: int = 0, start: int = 0,  # noqa: F405
+def simulate_sequence(scenario: Scenario, traversal: int = 0, start: int = 0,
                       stop: Optional[int] = None) -> Iterator[ScanTuple]:
     """The simulated scans of one traversal of a scenario (make_scenario), world frame, in order."""
     count = scenario.scan_count(traversal)
@@ -67,4 +67,4 @@ def simulate_preset(preset: str, seed: int = 1, traversal: int = 0,
     return simulate_sequence(make_scenario(preset, seed, scans_per_traversal), traversal)
 
 
-from ._core import __version__  # noqa: E402  (the library version the bindings were built with)
+from ._core import __version__  # noqa: E402,F401  (the library version the bindings were built with)

@@ -1,6 +1,6 @@
 # Type stubs of the cndt_octomap package (the compiled _core and the
 # generators of __init__.py), so that editors complete and type-check it.
-from typing import Iterator, List, Optional, Sequence, Tuple, Union, overload
+from typing import Iterator, List, Optional, Tuple, overload
 
 import numpy as np
 import numpy.typing as npt

@@ -8,7 +8,6 @@ import subprocess
 import numpy as np
 import pytest
 
-import cndt_octomap as cndt
 
 SOURCE_DIR = pathlib.Path(os.environ.get("CNDT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 DATA_DIR = pathlib.Path(os.environ.get("CNDT_DATA_DIR", SOURCE_DIR.parent / "shared" / "data"))
