@@ -36,7 +36,8 @@ std::vector<uint32_t> labelsFromArray(const py::handle& labels, size_t expected,
   using Int64Array = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
   const py::array raw = py::array::ensure(labels);
   if (!raw) throw py::type_error(std::string(what) + ": expected an (N,) array of integers");
-  if (raw.dtype().kind() == 'f' || raw.dtype().kind() == 'c')
+  const char kind = raw.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'b')
     throw py::type_error(std::string(what) + ": expected integers, got an array of dtype " +
                          std::string(py::str(raw.dtype())));
   if (raw.ndim() != 1 || static_cast<size_t>(raw.shape(0)) != expected)
@@ -45,10 +46,12 @@ std::vector<uint32_t> labelsFromArray(const py::handle& labels, size_t expected,
   std::vector<uint32_t> out(expected);
   if (raw.dtype().is(py::dtype::of<uint32_t>())) {
     const auto a = py::array_t<uint32_t, py::array::c_style | py::array::forcecast>::ensure(raw);
+    if (!a) throw py::type_error(std::string(what) + ": expected an (N,) array of integers");
     std::copy(a.data(), a.data() + expected, out.begin());
     return out;
   }
   const Int64Array a = Int64Array::ensure(raw);
+  if (!a) throw py::type_error(std::string(what) + ": expected an (N,) array of integers");
   for (size_t i = 0; i < expected; ++i) {
     const int64_t v = a.data()[i];
     if (v < 0 || v > std::numeric_limits<uint32_t>::max())

@@ -25,6 +25,10 @@ def test_array_shapes_and_label_values_are_checked():
         tree.insert_point_cloud(np.ones((10, 3)), (0, 0, 0), np.array([0, 0, 0, -1, 0, 0, 0, 0, 0, 0]))
     with pytest.raises(TypeError, match="expected integers"):
         tree.insert_point_cloud(np.ones((10, 3)), (0, 0, 0), np.zeros(10))
+    with pytest.raises(TypeError, match="expected integers"):
+        tree.insert_point_cloud(np.ones((3, 3)), (0, 0, 0), [1, 2, "a"])
+    with pytest.raises(ValueError, match="points"):
+        tree.insert_point_cloud(None, (0, 0, 0))
     with pytest.raises(ValueError, match="pose: the bottom row"):
         cndt.PoseRefiner().refine(tree, np.ones((10, 3)), (0, 0, 0), np.zeros((4, 4)))
     assert tree.scan_count == 0, "nothing was inserted"
