@@ -15,14 +15,15 @@
 #
 # It also writes, per mode, a page for the browser that shows the map of 00
 # and what the update with 01 removed and added (`cndt view`).
-# About 1-2 minutes on 2 cores after the build; the scene takes 0.6 GB.
+# The first build takes about 11 minutes on 2 cores (progress is shown), the
+# rest about 1-2 minutes; the scene takes 0.6 GB.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 out=build/demo
 seed=1
 scans=0
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="${2:?--out needs a folder}"; shift 2 ;;
@@ -34,9 +35,22 @@ while [ $# -gt 0 ]; do
 done
 
 bash scripts/install-deps.sh
-echo "== building the cndt command (build/)"
+# The first build compiles the library and PCL-heavy readers: about 11
+# minutes on 2 cores (seconds once built). cmake's percentages show it
+# moving; compiler messages pass through.
+build_start=$(date +%s)
+if [ -x build/tools/cndt ]; then
+  echo "== building the cndt command (build/; up to date in seconds if nothing changed)"
+else
+  echo "== building the cndt command (build/; the first build takes about 11 minutes on 2 cores)"
+fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j "$(nproc)" --target cndt >/dev/null
+cmake --build build -j "$(nproc)" --target cndt 2>&1 | awk '
+  /^\[ *[0-9]+%\]/ { p = $2; if (p != last) { last = p; sub(/^\[ */, ""); print "   " $0; fflush() } next }
+  /^(Consolidate|Scanning|Built target|gmake|make)/ { next }
+  { print; fflush() }'
+build_s=$(( $(date +%s) - build_start ))
+echo "   built in $build_s s"
 cndt=build/tools/cndt
 modes=(octomap ndt-om c-ndt-om)
 start=$(date +%s)
@@ -96,10 +110,19 @@ echo "Maps: $out/MODE-00.ot (traversal 00), $out/MODE-01.ot (updated with 01); c
 echo "In a browser (one self-contained page per mode, no server; removed cells red, added green; docs/viewer.md):"
 echo "  $cndt view $out/c-ndt-om-00.ot $out/c-ndt-om-01.ot -o $out/c-ndt-om-changes.html"
 echo "  written for every mode: open $out/octomap-changes.html, $out/ndt-om-changes.html, $out/c-ndt-om-changes.html"
-echo "Exports for octovis (ColorOcTree, SemanticKITTI label colours; legend: octovis-config/legend.png):"
-for mode in "${modes[@]}"; do echo "  octovis $out/$mode-01-labels.ot 16      # 16: the tree depth to draw"; done
-echo "or, with any colouring:  octovis-config/view.sh $out/c-ndt-om-01.ot --color cluster"
-echo "Debian 12's octovis package draws a black view (a libQGLViewer mismatch); octovis-config/setup-octovis.sh"
-echo "makes build-octovis/octovis, which draws: PATH=\$PWD/build-octovis:\$PATH octovis-config/view.sh MAP.ot"
+# The viewer that draws on this machine first: octovis-config/view.sh
+# opens an export with the saved camera, in build-octovis/octovis when
+# setup-octovis.sh made it (Debian 12's own octovis draws a black view).
+if [ -x build-octovis/octovis ]; then
+  echo "In octovis (build-octovis/octovis, with the saved camera; SemanticKITTI label colours, legend: octovis-config/legend.png):"
+  for mode in "${modes[@]}"; do echo "  octovis-config/view.sh $out/$mode-01.ot"; done
+  echo "  octovis-config/view.sh $out/c-ndt-om-01.ot --color cluster      # one colour per object"
+else
+  echo "In octovis: Debian 12's octovis package draws a black view (a libQGLViewer mismatch); first run"
+  echo "  octovis-config/setup-octovis.sh          # makes build-octovis/octovis, which draws"
+  echo "then (with the saved camera; SemanticKITTI label colours, legend: octovis-config/legend.png):"
+  for mode in "${modes[@]}"; do echo "  octovis-config/view.sh $out/$mode-01.ot"; done
+  echo "  octovis-config/view.sh $out/c-ndt-om-01.ot --color cluster      # one colour per object"
+fi
 echo
-echo "demo: done in $(( $(date +%s) - start )) s after the build"
+echo "demo: done in $(( $(date +%s) - start )) s after the build (build: $build_s s)"

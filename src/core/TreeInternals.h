@@ -4,8 +4,10 @@
 // model on every traversed voxel instead of a root-to-leaf search.
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <memory>
 
 #include <vector>
@@ -40,7 +42,10 @@ struct ClusteredNdtOcTree::Internals {
   /// the thread count is this tree's setting, never a process-wide one.
   tbb::task_arena& arena(unsigned threads) {
     if (!arena_ || arena_threads_ != threads) {
-      arena_ = std::make_unique<tbb::task_arena>(static_cast<int>(threads));
+      // More threads than TBB will run add nothing, and asking for them
+      // makes TBB print a warning on stderr from inside the library.
+      const int concurrency = std::max(1, std::min(static_cast<int>(threads), tbb::info::default_concurrency()));
+      arena_ = std::make_unique<tbb::task_arena>(concurrency);
       arena_threads_ = threads;
     }
     return *arena_;

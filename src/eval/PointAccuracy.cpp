@@ -1,9 +1,11 @@
 #include "cndt_octomap/eval/PointAccuracy.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -53,7 +55,8 @@ AccuracyCounts countPointAccuracy(const ClusteredNdtOcTree& map, const octomap::
   const size_t n = points.size();
   if (settings.threads == 1 || n < 4096) return countRange(map, points, labels, origin, min_r2, max_r2, 0, n);
   // Integer counts: the sum is the same whatever the split.
-  tbb::task_arena arena(static_cast<int>(settings.threads));
+  // No more than TBB runs: asking for more makes it warn on stderr.
+  tbb::task_arena arena(std::max(1, std::min(static_cast<int>(settings.threads), tbb::info::default_concurrency())));
   return arena.execute([&] {
     return tbb::parallel_reduce(
         tbb::blocked_range<size_t>(0, n, 4096), AccuracyCounts{},

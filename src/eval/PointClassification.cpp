@@ -1,9 +1,11 @@
 #include "cndt_octomap/eval/PointClassification.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
@@ -52,7 +54,8 @@ std::vector<uint8_t> classifyPoints(const ClusteredNdtOcTree& map, const octomap
     return kept;
   }
   // Each point's decision is independent: any split gives the same vector.
-  tbb::task_arena arena(static_cast<int>(settings.threads));
+  // No more than TBB runs: asking for more makes it warn on stderr.
+  tbb::task_arena arena(std::max(1, std::min(static_cast<int>(settings.threads), tbb::info::default_concurrency())));
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096),
                       [&](const tbb::blocked_range<size_t>& r) { range(r.begin(), r.end()); });

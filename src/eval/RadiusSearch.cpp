@@ -1,6 +1,7 @@
 #include "cndt_octomap/eval/RadiusSearch.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -150,7 +151,8 @@ std::vector<uint8_t> RadiusSearch::anyWithin(const octomap::Pointcloud& queries,
     range(0, queries.size());
     return out;
   }
-  tbb::task_arena arena(static_cast<int>(threads));
+  // No more than TBB runs: asking for more makes it warn on stderr.
+  tbb::task_arena arena(std::max(1, std::min(static_cast<int>(threads), tbb::info::default_concurrency())));
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, queries.size(), 4096),
                       [&](const tbb::blocked_range<size_t>& r) { range(r.begin(), r.end()); });

@@ -68,6 +68,7 @@ KittiSequence::KittiSequence(const std::string& folder, const SourceOptions& opt
   } else {
     pose_note_ = "poses from poses.txt; no calib.txt, so Tr = identity (poses taken as LiDAR poses)";
   }
+  checkPoseCount(poses_path, camera_poses.size(), all_numbered, options.partial_sequence);
   for (const Frame& frame : frames_) {
     if (frame.number >= camera_poses.size())
       throw InputError(poses_path, "has " + std::to_string(camera_poses.size()) + " poses but the sequence has " +
@@ -76,6 +77,26 @@ KittiSequence::KittiSequence(const std::string& folder, const SourceOptions& opt
                                        std::to_string(frame.number + 1) + ")");
     T_world_lidar_.push_back(lidarPoseFromCameraPose(camera_poses[frame.number], Tr));
   }
+}
+
+void KittiSequence::checkPoseCount(const std::string& poses_path, size_t poses, bool numbered,
+                                   bool partial_sequence) const {
+  if (poses <= frames_.size() || frames_.empty()) return;  // fewer: the frame loop names the first one short
+  const std::string counts = "has " + std::to_string(poses) + " poses but " + (fs::path(folder_) / "velodyne").string() +
+                             " has " + std::to_string(frames_.size()) + " scans";
+  if (!numbered)
+    throw InputError(poses_path, counts + ", whose names are not frame numbers (scans take the poses in name "
+                                          "order, so the counts must match)");
+  // Frames 0 to N-1 without a gap look like a whole sequence; a gap or a
+  // first frame above 0 shows a partial copy, which takes its lines by
+  // frame number.
+  bool complete_looking = true;
+  for (size_t i = 0; i < frames_.size(); ++i) complete_looking = complete_looking && frames_[i].number == i;
+  if (complete_looking && !partial_sequence)
+    throw InputError(poses_path, counts + " (" + fs::path(frames_.front().bin).filename().string() + " to " +
+                                     fs::path(frames_.back().bin).filename().string() +
+                                     "): the poses are of another sequence, or velodyne/ holds only the first "
+                                     "scans of this one (then pass --partial-sequence)");
 }
 
 Scan KittiSequence::read(size_t i) const {

@@ -71,6 +71,8 @@ std::unique_ptr<ScanSource> openScanSource(const std::string& path, const Source
   if (endsWith(name, ".graph")) return std::make_unique<ScanGraphSource>(path, options);
   if (looksLikeLog2Graph(path)) return std::make_unique<Log2GraphSource>(path, options);
   if (isXyzName(name)) return std::make_unique<XyzSource>(path);
+  if (endsWith(name, ".ot") || endsWith(name, ".bt"))
+    throw InputError(path, "is an OctoMap map, not a scan log; to continue a map, give it with --update");
   throw InputError(path, std::string("unknown kind of scan log; ") + kAccepted);
 }
 

@@ -12,7 +12,7 @@ find_program(CNDT_CONVERT_OCTREE convert_octree)
 find_program(CNDT_COMPARE_OCTREES compare_octrees)
 find_program(CNDT_GRAPH2TREE graph2tree)
 
-foreach(suite basics map update export info bad_input progress crash_safety clean dynamicmap)
+foreach(suite basics map update export info bad_input progress crash_safety clean dynamicmap inputs exit_codes)
   cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io)
   target_compile_definitions(test_cli_${suite} PRIVATE
     CNDT_EXE="$<TARGET_FILE:cndt>"
@@ -28,4 +28,18 @@ if(TARGET cndt_octomap_view)
   cndt_add_test(test_cli_view SOURCES test_view.cpp LIBS cndt_octomap_io cndt_octomap_view)
   target_compile_definitions(test_cli_view PRIVATE CNDT_EXE="$<TARGET_FILE:cndt>")
   add_dependencies(test_cli_view cndt)
+endif()
+
+# octovis-config/view.sh: which octovis it runs and the camera it gives it.
+add_test(NAME OctovisConfig.ViewShUsesTheOctovisThatDrawsAndTheSavedCamera
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_sh_test.sh $<TARGET_FILE:cndt> ${PROJECT_SOURCE_DIR}
+    ${CNDT_DATA_DIR}/semantickitti-tiny/sequences/00)
+
+# The examples marked in the docs (<!-- example: ... -->) run, and print the
+# figures the docs quote.
+find_program(CNDT_PYTHON3 python3)
+if(CNDT_PYTHON3)
+  add_test(NAME Docs.MarkedExamplesPrintWhatTheDocsQuote
+    COMMAND ${CNDT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py --cndt $<TARGET_FILE:cndt>
+      --data ${CNDT_DATA_DIR} ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/cli.md)
 endif()

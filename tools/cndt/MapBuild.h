@@ -34,6 +34,8 @@ struct MapArguments {
   double resolution_m = 0.6;
   std::string pose = "source";
   bool no_labels = false;
+  bool partial_sequence = false;  // a KITTI velodyne/ holding the first scans of a longer sequence
+  bool allow_empty = false;       // write a map into which no point went
   bool quiet = false;
   /// The settings recommended for cleaning (0.2 m unless -r is given,
   /// NdtSensorModel::cleaning(), pose refinement); `cndt clean`'s default.
@@ -98,6 +100,10 @@ std::unique_ptr<registration::PoseRefiner> makePoseRefiner(const MapArguments& a
 std::unique_ptr<ClusteredNdtOcTree> setUpMapTree(const MapArguments& a);
 /// Every INPUT opened and checked, with its chosen scans; throws InputError.
 std::vector<Input> openMapInputs(const MapArguments& a);
+/// Throws InputError when no point went into the map (every point NaN/Inf
+/// or out of range, or every scan empty), unless --allow-empty was given:
+/// an empty map is almost always wrong input.
+void checkNotEmpty(const MapArguments& a, const ClusteredNdtOcTree& tree, const Totals& totals);
 /// Inserts the chosen scans of every input in order (each registered by
 /// `refiner` first, when given), with progress on stderr and a warning per
 /// input with NaN/Inf points; false (after printing why) when interrupted

@@ -42,6 +42,22 @@ void checkOutputWritable(const std::string& path) {
   ::unlink(probe.c_str());
 }
 
+void checkOutputFolder(const std::string& folder) {
+  std::error_code ec;
+  const auto status = fs::status(folder, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) throw FileError(folder, "cannot write the output: it is a file, not a folder");
+    return;
+  }
+  fs::path parent = fs::path(folder).lexically_normal().parent_path();
+  if (parent.empty()) parent = ".";
+  const auto parent_status = fs::status(parent, ec);
+  if (!fs::exists(parent_status))
+    throw FileError(folder, "cannot write the output: folder " + parent.string() + " does not exist");
+  if (!fs::is_directory(parent_status))
+    throw FileError(folder, "cannot write the output: " + parent.string() + " is not a folder");
+}
+
 bool sameFile(const std::string& a, const std::string& b) {
   std::error_code ec;
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);

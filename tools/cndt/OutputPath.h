@@ -16,6 +16,12 @@ std::string extensionOf(const std::string& path);
 /// file in it (probed by creating and removing one).
 void checkOutputWritable(const std::string& path);
 
+/// For an output folder (`cndt sim -o`, `cndt convert -o`): the folder is
+/// created when missing, but its parent must exist, as the folder of an
+/// output file must. Throws cndt::FileError if `folder` is a file or its
+/// parent does not exist or is not a folder.
+void checkOutputFolder(const std::string& folder);
+
 /// Whether a and b name the same existing file (after resolving links).
 bool sameFile(const std::string& a, const std::string& b);
 

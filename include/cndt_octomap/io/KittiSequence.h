@@ -52,6 +52,11 @@ class KittiSequence : public ScanSource {
   std::vector<Eigen::Matrix4d> T_world_lidar_;
   size_t labelled_frames_ = 0;
   std::string pose_note_;  ///< where the poses came from, for describe()
+
+  /// Refuses a poses.txt with more lines than scans, unless velodyne/ shows
+  /// it holds part of a sequence (numbered frames with a gap or not starting
+  /// at 0) or `partial_sequence` says so.
+  void checkPoseCount(const std::string& poses_path, size_t poses, bool numbered, bool partial_sequence) const;
 };
 
 }  // namespace cndt::io

@@ -32,6 +32,11 @@ struct SourceOptions {
   /// A folder of per-point masks (PointMask.h) read with every scan into
   /// Scan::mask; "" for none. SemanticKITTI sequences only.
   std::string mask_folder;
+  /// A KITTI sequence folder whose velodyne/ holds the first scans of a
+  /// longer sequence: poses.txt may have more lines than there are scans.
+  /// Off, a poses.txt longer than a complete-looking velodyne/ (frames 0 to
+  /// N-1, no gap) is refused: it most likely belongs to another sequence.
+  bool partial_sequence = false;
 };
 
 /// A log of scans, read one at a time (a sequence can be far larger than

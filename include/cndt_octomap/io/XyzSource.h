@@ -14,8 +14,9 @@ namespace cndt::io {
 
 class XyzSource : public ScanSource {
  public:
-  /// Throws InputError if the file is missing or unreadable; the content is
-  /// checked by read().
+  /// Throws InputError if the file is missing or unreadable, or if its
+  /// first lines are those of a pose file (KITTI poses.txt, TUM trajectory)
+  /// rather than points; the rest of the content is checked by read().
   explicit XyzSource(const std::string& path);
 
   size_t size() const override { return 1; }

@@ -132,6 +132,7 @@ int runClean(const CleanArguments& a) {
         std::cerr << "cndt clean: " << in.source->describe() << ", mapping " << in.positions.size() << "\n";
     const auto refiner = makePoseRefiner(a.map, *map);
     if (!insertMapInputs(*map, inputs, totals, a.map.quiet, refiner.get())) return kExitInterrupted;
+    checkNotEmpty(a.map, *map, totals);
   } else {
     map = readClusteredNdtOcTree(a.existing_map);  // FileError / MapFormatError name the file
     inputs = openMapInputs(a.map);

@@ -15,6 +15,7 @@
 #include "Command.h"
 #include "Console.h"
 #include "Interrupt.h"
+#include "OutputPath.h"
 #include "Progress.h"
 #include "cndt_octomap/AtomicFile.h"
 #include "cndt_octomap/Errors.h"
@@ -42,6 +43,7 @@ struct ConvertArguments {
 
 int runConvert(const ConvertArguments& a) {
   if (!a.mask.empty() && a.no_mask) throw UsageError("--mask and --no-mask exclude each other");
+  checkOutputFolder(a.out);
   io::SourceOptions options;
   options.pose = a.pose == "identity" ? io::SourceOptions::Pose::Identity : io::SourceOptions::Pose::FromSource;
   options.mask_folder = a.no_mask ? "" : (a.mask.empty() ? io::findDefaultMaskFolder(a.input) : a.mask);

@@ -56,7 +56,15 @@ std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
     if (a.resolution_option->count() > 0 && std::abs(a.resolution_m - tree->getResolution()) > 1e-9)
       throw UsageError("--resolution " + formatNumber(a.resolution_m) + ": " + a.update + " has resolution " +
                        formatNumber(tree->getResolution()) + " m, and a map's resolution cannot change");
-    if (a.mode_option->count() > 0) tree->setUpdateMode(updateModeFromString(a.mode));
+    if (a.mode_option->count() > 0) {
+      const UpdateMode saved = tree->getUpdateMode(), asked = updateModeFromString(a.mode);
+      // Allowed (the cells carry what every mode needs), but it changes how
+      // the map behaves from here on: say so rather than switch silently.
+      if (asked != saved)
+        printWarning("--mode " + a.mode + ": " + a.update + " was built in " + toString(saved) +
+                     " mode; the scans of this run and the map written go on in " + a.mode + " mode");
+      tree->setUpdateMode(asked);
+    }
   } else {
     tree = std::make_unique<ClusteredNdtOcTree>(effectiveResolution(a));
     tree->setUpdateMode(updateModeFromString(a.mode));
@@ -74,6 +82,7 @@ std::unique_ptr<ClusteredNdtOcTree> setUpTree(const MapArguments& a) {
 std::vector<Input> openInputs(const MapArguments& a) {
   io::SourceOptions options;
   options.use_labels = !a.no_labels;
+  options.partial_sequence = a.partial_sequence;
   options.pose = a.pose == "identity" ? io::SourceOptions::Pose::Identity : io::SourceOptions::Pose::FromSource;
   std::vector<Input> inputs;
   for (const std::string& path : a.inputs) {
@@ -242,6 +251,7 @@ int runMap(const MapArguments& a) {
   Totals totals;
   const auto refiner = makePoseRefiner(a, *tree);
   if (!insertAll(*tree, inputs, totals, a.quiet, refiner.get())) return kExitInterrupted;
+  checkNotEmpty(a, *tree, totals);
 
   tree->write(a.output);  // crash-safe: the old file stays until the new one is complete
   if (!a.trajectory.empty()) writeTrajectory(a.trajectory, totals, refiner != nullptr);
@@ -282,6 +292,12 @@ void addBuildOptions(CLI::App& app, MapArguments* a, bool cleaning_default) {
       ->capture_default_str();
   app.add_flag("--no-labels", a->no_labels,
                "Ignore label files and label fields: every scan is inserted unlabelled (no clusters form)");
+  app.add_flag("--partial-sequence", a->partial_sequence,
+               "A KITTI sequence whose velodyne/ holds only its first scans: poses.txt may have more lines "
+               "than there are scans (each scan takes the line of its frame number)");
+  app.add_flag("--allow-empty", a->allow_empty,
+               "Write the map even when no point went into it (every point NaN/Inf or out of range); "
+               "without it that is an error");
   app.add_option("--update", a->update,
                  "Continue this saved map (lifelong mapping): its mode and settings are kept unless given on "
                  "the command line. An OctoMap .bt or octomap::OcTree .ot continues in octomap mode (unless "
@@ -337,6 +353,20 @@ CommandRunner setupMap(CLI::App& app) {
      &setupMap});
 
 }  // namespace
+
+// ---- step 4b: a map into which nothing went is wrong input ---------------------------
+
+void checkNotEmpty(const MapArguments& a, const ClusteredNdtOcTree& tree, const Totals& t) {
+  if (a.allow_empty || t.points_used > 0) return;
+  const NdtSensorModel& m = tree.getSensorModel();
+  std::string what = a.inputs.size() == 1 ? a.inputs.front() : std::to_string(a.inputs.size()) + " inputs";
+  throw InputError(what, "no point was inserted: all " + std::to_string(t.points_read) + " points were " +
+                             "NaN/Inf (" + std::to_string(t.points_nonfinite) + ") or out of range (" +
+                             std::to_string(t.points_out_of_range) + " outside " + formatNumber(m.min_range_m) +
+                             "-" + formatNumber(m.max_range_m) +
+                             " m); nothing written (check the input's units and poses, set --min-range/"
+                             "--max-range, or pass --allow-empty to write the empty map)");
+}
 
 // ---- the pipeline for other commands that build a map as `cndt map` does ----------
 

@@ -12,6 +12,7 @@
 
 #include "Command.h"
 #include "Console.h"
+#include "OutputPath.h"
 #include "Progress.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/DynamicMapExport.h"
@@ -94,6 +95,7 @@ int runSim(const SimArguments& a) {
   scenario.pose_error.odometry.along_sd_m = a.odometry_noise_m;
   scenario.pose_error.odometry.across_sd_m = 0.5 * a.odometry_noise_m;
   scenario.pose_error.kind = sim::parsePoseErrorKind(a.pose_error);
+  checkOutputFolder(a.out);  // as for every output: the folder it goes in must exist
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec) throw FileError(a.out, "cannot create the output folder (" + ec.message() + ")");
