@@ -25,6 +25,7 @@ cndt_add_test(test_octomap_files SOURCES test_octomap_files.cpp LIBS cndt_octoma
 cndt_add_test(test_octree_node_api SOURCES test_octree_node_api.cpp LIBS cndt_octomap)
 cndt_add_test(test_range_limits SOURCES test_range_limits.cpp LIBS cndt_octomap)
 cndt_add_test(test_tree_copy SOURCES test_tree_copy.cpp LIBS cndt_octomap)
+cndt_add_test(test_thread_count SOURCES test_thread_count.cpp LIBS cndt_octomap)
 cndt_add_test(test_clustered_update SOURCES test_clustered_update.cpp LIBS cndt_octomap)
 cndt_add_test(test_cluster_index SOURCES test_cluster_index.cpp LIBS cndt_octomap)
 cndt_add_test(test_membership SOURCES test_membership.cpp LIBS cndt_octomap)

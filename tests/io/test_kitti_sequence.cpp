@@ -185,6 +185,24 @@ TEST(KittiSequence, PosesShorterThanScans) {
                                "has 4 poses but the sequence has 6 scans"));
 }
 
+TEST(KittiSequence, PosesLongerThanACompleteLookingSequenceAreRefused) {
+  SequenceDir seq;
+  for (size_t i = 0; i < 3; ++i) writeKittiBin(seq.bin(i), {{1, 2, 3, 0}});
+  writeKittiPoses(seq.poses(), std::vector<Eigen::Matrix4d>(5, Eigen::Matrix4d::Identity()));
+  EXPECT_TRUE(throwsInputError([&] { KittiSequence s(seq.root()); }, "poses.txt",
+                               "has 5 poses but " + seq.root() + "/velodyne has 3 scans (000000.bin to 000002.bin)"));
+  // Told that velodyne/ holds the first scans of a longer sequence.
+  SourceOptions partial;
+  partial.partial_sequence = true;
+  KittiSequence first_scans(seq.root(), partial);
+  EXPECT_EQ(first_scans.size(), 3u);
+  // A gap shows a partial copy by itself.
+  std::filesystem::remove(seq.bin(1));
+  EXPECT_EQ(KittiSequence(seq.root()).size(), 2u);
+  // Identity poses read no poses.txt.
+  EXPECT_EQ(KittiSequence(seq.root(), identityPoses()).size(), 2u);
+}
+
 TEST(KittiSequence, MalformedCalib) {
   SequenceDir seq;
   writeKittiBin(seq.bin(0), {{1, 2, 3, 0}});

@@ -163,5 +163,37 @@ TEST(XyzSource, MissingFile) {
   EXPECT_TRUE(throwsInputError([&] { XyzSource s(dir.file("none.dat")); }, "none.dat", "does not exist"));
 }
 
+// Pose files read as points would give an empty or absurd map without a
+// word: their lines have a signature no scan has.
+TEST(XyzSource, KittiPoseFileIsRefusedAsAScan) {
+  test::TempDir dir;
+  const std::string path = dir.file("poses.txt");
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  std::ostringstream text;
+  text << "1 0 0 0 0 1 0 0 0 0 1 0\n" << c << " " << -s << " 0 4.5 " << s << " " << c << " 0 -2 0 0 1 0.1\n";
+  test::writeFile(path, text.str());
+  EXPECT_TRUE(throwsInputError([&] { XyzSource source(path); }, "poses.txt", "looks like a KITTI pose file"));
+}
+
+TEST(XyzSource, TumTrajectoryIsRefusedAsAScan) {
+  test::TempDir dir;
+  const std::string path = dir.file("odometry.txt");
+  test::writeFile(path, "# time tx ty tz qx qy qz qw\n0.0 1 2 3 0 0 0 1\n0.1 1.1 2 3 0 0 0.0499792 0.9987503\n");
+  EXPECT_TRUE(throwsInputError([&] { XyzSource source(path); }, "odometry.txt", "looks like a TUM trajectory"));
+}
+
+TEST(XyzSource, PointsWithTwelveOrEightColumnsAreStillPoints) {
+  test::TempDir dir;
+  // 12 columns whose 3x3 part is no rotation, and 8 whose last four are no
+  // unit quaternion: points with extra fields.
+  test::writeFile(dir.file("a.xyz"), "5 0 0 1 1 1 1 1 1 1 1 1\n0 5 0 1 1 1 1 1 1 1 1 1\n");
+  test::writeFile(dir.file("b.xyz"), "5 0 0 9 9 9 9 9\n0 5 0 9 9 9 9 9\n");
+  EXPECT_EQ(XyzSource(dir.file("a.xyz")).read(0).points.size(), 2u);
+  EXPECT_EQ(XyzSource(dir.file("b.xyz")).read(0).points.size(), 2u);
+  // One pose-like line among points decides nothing: the first lines must agree.
+  test::writeFile(dir.file("c.xyz"), "1 0 0 0 0 1 0 0 0 0 1 0\n3 4 5\n");
+  EXPECT_EQ(XyzSource(dir.file("c.xyz")).read(0).points.size(), 2u);
+}
+
 }  // namespace
 }  // namespace cndt::io
