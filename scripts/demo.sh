@@ -46,8 +46,12 @@ else
 fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)" --target cndt 2>&1 | awk '
-  /^\[ *[0-9]+%\]/ { p = $2; if (p != last) { last = p; sub(/^\[ */, ""); print "   " $0; fflush() } next }
-  /^(Consolidate|Scanning|Built target|gmake|make)/ { next }
+  /^\[ *[0-9]+%\]/ {
+    match($0, /[0-9]+%/); p = substr($0, RSTART, RLENGTH)
+    if (p != last) { last = p; rest = $0; sub(/^\[ *[0-9]+%\] */, "", rest); printf "   %4s  %s\n", p, rest; fflush() }
+    next
+  }
+  /^(Consolidate|Scanning|Built target)/ { next }
   { print; fflush() }'
 build_s=$(( $(date +%s) - build_start ))
 echo "   built in $build_s s"
@@ -125,4 +129,4 @@ else
   echo "  octovis-config/view.sh $out/c-ndt-om-01.ot --color cluster      # one colour per object"
 fi
 echo
-echo "demo: done in $(( $(date +%s) - start )) s after the build (build: $build_s s)"
+echo "demo: done in $(( $(date +%s) - start )) s after the build"

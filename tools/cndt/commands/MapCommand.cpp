@@ -300,8 +300,9 @@ void addBuildOptions(CLI::App& app, MapArguments* a, bool cleaning_default) {
                "without it that is an error");
   app.add_option("--update", a->update,
                  "Continue this saved map (lifelong mapping): its mode and settings are kept unless given on "
-                 "the command line. An OctoMap .bt or octomap::OcTree .ot continues in octomap mode (unless "
-                 "--mode is given) with this command's defaults. The file is not modified unless -o names it")
+                 "the command line (a --mode other than the map's own is warned about). An OctoMap .bt or "
+                 "octomap::OcTree .ot continues in octomap mode (unless --mode is given) with this command's "
+                 "defaults. The file is not modified unless -o names it")
       ->type_name("EXISTING.ot");
   a->threads.addTo(app);
   app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
@@ -359,7 +360,8 @@ CommandRunner setupMap(CLI::App& app) {
 void checkNotEmpty(const MapArguments& a, const ClusteredNdtOcTree& tree, const Totals& t) {
   if (a.allow_empty || t.points_used > 0) return;
   const NdtSensorModel& m = tree.getSensorModel();
-  std::string what = a.inputs.size() == 1 ? a.inputs.front() : std::to_string(a.inputs.size()) + " inputs";
+  std::string what;  // every input named: none gave a point
+  for (const std::string& input : a.inputs) what += (what.empty() ? "" : ", ") + input;
   throw InputError(what, "no point was inserted: all " + std::to_string(t.points_read) + " points were " +
                              "NaN/Inf (" + std::to_string(t.points_nonfinite) + ") or out of range (" +
                              std::to_string(t.points_out_of_range) + " outside " + formatNumber(m.min_range_m) +
