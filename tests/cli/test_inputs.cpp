@@ -179,8 +179,9 @@ TEST(CliInputs, OutputFolderWhoseParentIsMissingIsRefusedByEveryCommand) {
   expectError(convert, missing + "/bench", "folder " + missing + " does not exist");
   EXPECT_FALSE(fs::exists(dir.file("no")));
   // The output folder itself is made when its parent exists.
-  const RunResult made = runCndt({"sim", "--preset", "tiny", "--scans", "2", "-o", dir.file("scene"), "-q"});
+  const RunResult made = runCndt({"sim", "--preset", "tiny", "--scans", "2", "-o", dir.file("scene") + "/", "-q"});
   EXPECT_EQ(made.exit_code, 0) << describe(made);
+  EXPECT_TRUE(fs::is_directory(dir.file("scene") + "/sequences/00"));
 }
 
 TEST(CliInputs, UpdateInAnotherModeSaysTheModeSwitches) {

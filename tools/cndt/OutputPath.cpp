@@ -49,7 +49,9 @@ void checkOutputFolder(const std::string& folder) {
     if (!fs::is_directory(status)) throw FileError(folder, "cannot write the output: it is a file, not a folder");
     return;
   }
-  fs::path parent = fs::path(folder).lexically_normal().parent_path();
+  fs::path normal = fs::path(folder).lexically_normal();
+  if (!normal.has_filename()) normal = normal.parent_path();  // "DIR/": the folder is DIR
+  fs::path parent = normal.parent_path();
   if (parent.empty()) parent = ".";
   const auto parent_status = fs::status(parent, ec);
   if (!fs::exists(parent_status))
