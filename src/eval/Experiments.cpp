@@ -22,6 +22,7 @@ std::unique_ptr<io::ScanSource> openLabelled(const std::string& path, const RunS
                                              const std::string& mask_folder = "") {
   io::SourceOptions options;
   if (settings.identity_pose) options.pose = io::SourceOptions::Pose::Identity;
+  options.partial_sequence = settings.partial_sequence;
   options.mask_folder = mask_folder;
   auto source = io::openScanSource(path, options);
   if (!source->hasLabels())

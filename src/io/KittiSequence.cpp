@@ -96,7 +96,7 @@ void KittiSequence::checkPoseCount(const std::string& poses_path, size_t poses, 
     throw InputError(poses_path, counts + " (" + fs::path(frames_.front().bin).filename().string() + " to " +
                                      fs::path(frames_.back().bin).filename().string() +
                                      "): the poses are of another sequence, or velodyne/ holds only the first "
-                                     "scans of this one (then pass --partial-sequence)");
+                                     "scans of this one (then open it as a partial sequence)");
 }
 
 Scan KittiSequence::read(size_t i) const {

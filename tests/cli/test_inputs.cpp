@@ -100,6 +100,21 @@ TEST(CliInputs, PartialSequenceTakesItsPosesByFrameNumber) {
   EXPECT_EQ(runCndt({"map", later, "-o", dir.file("y.ot"), "-q"}).exit_code, 0);
 }
 
+TEST(CliInputs, EvalAndLocalizeOpenPartialSequencesToo) {
+  TempDir dir;
+  const std::string seq = makeSequence(dir, 2, 5);
+  fs::create_directories(fs::path(seq) / "labels");
+  for (size_t i = 0; i < 2; ++i)
+    fs::copy_file(kittiTiny() + "/labels/000000.label", fs::path(seq) / "labels" / (io::kittiFrameName(i) + ".label"));
+  const std::vector<std::string> eval = {"eval", "dynamic", seq, "--variants", "ndt-om", "-q"};
+  expectError(runCndt(eval), seq + "/poses.txt", "open it as a partial sequence");
+  std::vector<std::string> partial = eval;
+  partial.push_back("--partial-sequence");
+  const RunResult r = runCndt(partial);
+  EXPECT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(runCndt({"localize", "--help"}).out.find("--partial-sequence"), std::string::npos);
+}
+
 TEST(CliInputs, MatchingCountsWithAFrameSubsetAreAccepted) {
   TempDir dir;
   const std::string seq = makeSequence(dir, 3, 3);

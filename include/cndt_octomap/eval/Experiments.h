@@ -60,6 +60,9 @@ struct RunSettings {
   /// Every scan in its own sensor frame (for a sequence without poses.txt);
   /// false: the poses of the source.
   bool identity_pose = false;
+  /// KITTI sequences whose velodyne/ holds only the first scans
+  /// (io::SourceOptions::partial_sequence).
+  bool partial_sequence = false;
   LifelongSettings lifelong;
   ScoringSettings scoring;  ///< dynamic runs
 };

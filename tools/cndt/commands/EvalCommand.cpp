@@ -47,6 +47,7 @@ struct CommonArguments {
   double resolution_m = 0.6;
   std::string frames;
   std::string pose = "source";
+  bool partial_sequence = false;
   unsigned jobs = 1;
   bool quiet = false;
   std::string csv;
@@ -100,6 +101,9 @@ void addCommonOptions(CLI::App& app, CommonArguments& a) {
                  "its own sensor frame, for a sequence without poses.txt)")
       ->check(CLI::IsMember({"source", "identity"}))
       ->capture_default_str();
+  app.add_flag("--partial-sequence", a.partial_sequence,
+               "Open KITTI sequences as partial sequences: velodyne/ holds only the first scans, and poses.txt may "
+               "have more lines than there are scans");
   app.add_option("--jobs", a.jobs,
                  "Runs (input x variant) at a time; each holds its own map in memory (default 1)")
       ->check(CLI::Range(1u, 256u))
@@ -149,6 +153,7 @@ eval::RunSettings runSettings(const CommonArguments& a) {
   s.threads = a.threads.threads();
   s.scans = parseFrames(a.frames);
   s.identity_pose = a.pose == "identity";
+  s.partial_sequence = a.partial_sequence;
   return s;
 }
 
@@ -205,6 +210,7 @@ void runTasks(size_t count, unsigned jobs, size_t total_scans, bool quiet, const
 size_t countScans(const std::string& path, const eval::RunSettings& settings) {
   io::SourceOptions options;
   if (settings.identity_pose) options.pose = io::SourceOptions::Pose::Identity;
+  options.partial_sequence = settings.partial_sequence;
   const auto source = io::openScanSource(path, options);
   const eval::ScanSelection& selection = settings.scans;
   if (!source->hasLabels())

@@ -52,6 +52,7 @@ struct LocalizeArguments {
   std::vector<double> init_pose;  // x y yaw; empty: the first ground-truth pose
   double lost_threshold_m = 2.0;
   bool quiet = false;
+  bool partial_sequence = false;
   loc::NdtMclSettings filter;
   ThreadOptions threads;
   FrameRangeOption frames;
@@ -89,6 +90,7 @@ Sequence openSequence(const LocalizeArguments& a) {
   Sequence s;
   io::SourceOptions options;
   options.use_labels = false;  // localization needs no labels
+  options.partial_sequence = a.partial_sequence;
   s.source = io::openScanSource(a.sequence, options);
   try {
     s.positions = a.frames.select(s.source->size());
@@ -335,6 +337,9 @@ CommandRunner setupLocalize(CLI::App& app) {
       ->check(positiveNumber())
       ->capture_default_str();
   app.add_flag("-q,--quiet", a->quiet, "No progress and no summary (errors and warnings still go to stderr)");
+  app.add_flag("--partial-sequence", a->partial_sequence,
+               "Open a KITTI SEQUENCE as a partial sequence: velodyne/ holds only the first scans, and poses.txt "
+               "may have more lines than there are scans");
   a->threads.addTo(app);
   app.get_option("--threads")
       ->description("Threads scoring the particles (default: all cores, " + std::to_string(availableCores()) +

@@ -96,6 +96,8 @@ std::vector<Input> openInputs(const MapArguments& a) {
           e.problem().find("does not exist") != std::string::npos)
         throw InputError(e.path(), "does not exist: the sequence has no poses; pass --pose identity to map "
                                    "every scan in its own sensor frame");
+      if (e.problem().find("open it as a partial sequence") != std::string::npos)
+        throw InputError(e.path(), e.problem() + ": pass --partial-sequence");
       throw;
     }
     try {
@@ -293,8 +295,8 @@ void addBuildOptions(CLI::App& app, MapArguments* a, bool cleaning_default) {
   app.add_flag("--no-labels", a->no_labels,
                "Ignore label files and label fields: every scan is inserted unlabelled (no clusters form)");
   app.add_flag("--partial-sequence", a->partial_sequence,
-               "A KITTI sequence whose velodyne/ holds only its first scans: poses.txt may have more lines "
-               "than there are scans (each scan takes the line of its frame number)");
+               "Open KITTI sequences as partial sequences: velodyne/ holds only the first scans, and poses.txt may "
+               "have more lines than there are scans (each scan takes the line of its frame number)");
   app.add_flag("--allow-empty", a->allow_empty,
                "Write the map even when no point went into it (every point NaN/Inf or out of range); "
                "without it that is an error");
