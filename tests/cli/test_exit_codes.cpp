@@ -81,36 +81,51 @@ TEST(CliExitCodes, EverySubcommandIsInTheTable) {
   for (const std::string& name : listed) EXPECT_TRUE(cases.count(name)) << "cndt " << name << " has no exit-code cases";
 }
 
-TEST(CliExitCodes, EachSubcommandsFailuresExitAsTheTableSays) {
+// One test per subcommand, so that each stays short (a few runs of cndt).
+class CliExitCodesOf : public testing::TestWithParam<std::string> {};
+
+TEST_P(CliExitCodesOf, FailuresExitAsTheTableSays) {
+  const std::string name = GetParam();
+  if (!listedSubcommands().count(name)) GTEST_SKIP() << "cndt " << name << " is not built";  // view: its module
   TempDir dir;
   const std::string missing = dir.file("missing"), out = dir.file("out");
   std::filesystem::create_directories(out);
-  const std::set<std::string> listed = listedSubcommands();
-  for (const auto& [name, cases] : table()) {
-    if (!listed.count(name)) continue;  // `cndt view` is built with the view module only
-    // Help is success for every subcommand.
-    EXPECT_EQ(runCndt({name, "--help"}).exit_code, 0) << name;
-    for (Case c : cases) {
-      for (std::string& a : c.args) {
-        if (a.rfind("MISSING", 0) == 0) a = missing + a.substr(7);
-        if (a.rfind("OUT", 0) == 0) a = out + a.substr(3);
-      }
-      const RunResult r = runCndt(c.args);
-      std::string command = "cndt";
-      for (const std::string& a : c.args) command += " " + a;
-      EXPECT_EQ(r.exit_code, c.exit_code) << command << "\n" << describe(r);
-      // One error line in cndt's format, never an uncaught exception.
-      EXPECT_NE(r.err.find("cndt: error: "), std::string::npos) << command << "\n" << describe(r);
-      if (c.exit_code == 1) {
-        EXPECT_NE(r.err.find(missing), std::string::npos) << command << ": the message does not name the file\n"
-                                                          << describe(r);
-      }
+  // Help is success for every subcommand.
+  EXPECT_EQ(runCndt({name, "--help"}).exit_code, 0) << name;
+  const auto cases = table();  // held: a range-for over table().at(name) would outlive the map
+  for (Case c : cases.at(name)) {
+    for (std::string& a : c.args) {
+      if (a.rfind("MISSING", 0) == 0) a = missing + a.substr(7);
+      if (a.rfind("OUT", 0) == 0) a = out + a.substr(3);
     }
-    EXPECT_EQ(filesIn(out), std::vector<std::string>{}) << "cndt " << name << " left a file behind";
+    const RunResult r = runCndt(c.args);
+    std::string command = "cndt";
+    for (const std::string& a : c.args) command += " " + a;
+    EXPECT_EQ(r.exit_code, c.exit_code) << command << "\n" << describe(r);
+    // One error line in cndt's format, never an uncaught exception.
+    EXPECT_NE(r.err.find("cndt: error: "), std::string::npos) << command << "\n" << describe(r);
+    if (c.exit_code == 1) {
+      EXPECT_NE(r.err.find(missing), std::string::npos) << command << ": the message does not name the file\n"
+                                                        << describe(r);
+    }
   }
+  EXPECT_EQ(filesIn(out), std::vector<std::string>{}) << "cndt " << name << " left a file behind";
+}
+
+std::vector<std::string> subcommandsInTheTable() {
+  std::vector<std::string> names;
+  for (const auto& entry : table()) names.push_back(entry.first);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Subcommands, CliExitCodesOf, testing::ValuesIn(subcommandsInTheTable()),
+                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST(CliExitCodes, TheCommandItself) {
   EXPECT_EQ(runCndt({}).exit_code, 2);
   EXPECT_EQ(runCndt({"no-such-command"}).exit_code, 2);
   EXPECT_EQ(runCndt({"--version"}).exit_code, 0);
+  EXPECT_EQ(runCndt({"--help"}).exit_code, 0);
 }
 
 }  // namespace
