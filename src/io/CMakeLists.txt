@@ -35,6 +35,9 @@ cndt_add_module(io
   MapColors.cpp
   PcdCellWriter.cpp
   PlyCellWriter.cpp
+  # the 2D occupancy grid for navigation stacks (map_server's PGM + YAML)
+  OccupancyGrid.cpp
+  MapServerWriter.cpp
 )
 # pcl_io for PCDReader, pcl_common for PCLPointCloud2; nothing else of PCL.
 target_link_libraries(cndt_octomap_io PUBLIC cndt_octomap PRIVATE pcl_common pcl_io BZip2::BZip2)

@@ -12,3 +12,5 @@ find_package(BZip2 REQUIRED)
 cndt_add_test(test_io_xyz SOURCES test_xyz.cpp LIBS cndt_octomap_io BZip2::BZip2)
 cndt_add_test(test_io_open_scan_source SOURCES test_open_scan_source.cpp LIBS cndt_octomap_io)
 cndt_add_test(test_io_point_mask SOURCES test_point_mask.cpp LIBS cndt_octomap_io)
+# The 2D occupancy grid (projection, map_server files) and a departing car.
+cndt_add_test(test_io_occupancy_grid SOURCES test_occupancy_grid.cpp LIBS cndt_octomap_io)
