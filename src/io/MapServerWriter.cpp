@@ -64,9 +64,11 @@ void writeMapServerMap(const OccupancyGrid2D& grid, const std::string& pgm_path)
   const std::string yaml_path = mapServerYamlPath(pgm_path);
   if (yaml_path == pgm_path) throw std::invalid_argument(pgm_path + ": the image cannot be named like its YAML");
   writeFileAtomically(pgm_path, [&](std::ostream& os) {
+    char comment[160];
+    std::snprintf(comment, sizeof(comment), "# cndt_octomap occupancy grid, %g m/pixel, band z %.3f to %.3f m\n",
+                  grid.resolution, grid.z_min, grid.z_max);
     os << "P5\n"
-       << "# cndt_octomap occupancy grid, " << number(grid.resolution) << " m/pixel, band z " << number(grid.z_min)
-       << " to " << number(grid.z_max) << " m\n"
+       << comment
        << grid.width << " " << grid.height << "\n255\n";
     // The image's first row is the top of the map (the highest y).
     std::string row(grid.width, '\0');

@@ -6,6 +6,7 @@
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/SemanticKittiLabels.h"
 #include "cndt_octomap/io/MapColors.h"
+#include "cndt_octomap/io/OccupancyGrid.h"
 #include "cndt_octomap/io/Scan.h"
 
 namespace cndt::test {
@@ -266,6 +268,125 @@ TEST_F(CliExport, OptionsThatDoNotApplyAreSaidSo) {
   const RunResult r = exportTo("warn.bt", {"--color", "cluster"});
   EXPECT_EQ(r.exit_code, 0) << describe(r);
   EXPECT_NE(r.err.find("cndt: warning:"), std::string::npos) << r.err;
+}
+
+
+// ---- the 2D occupancy grid (.pgm + .yaml) ------------------------------------------
+
+// The pixels of a binary PGM as map_saver writes it (no comment handling
+// beyond the one line the writer puts after the magic number).
+struct PgmImage {
+  size_t width = 0, height = 0;
+  std::string pixels;
+};
+PgmImage readPgmImage(const std::string& path) {
+  std::istringstream in(readFile(path));
+  std::string magic, comment;
+  PgmImage image;
+  size_t max_value = 0;
+  std::getline(in, magic);
+  if (magic != "P5") return {};
+  if (in.peek() == '#') std::getline(in, comment);
+  in >> image.width >> image.height >> max_value;
+  if (!in || max_value != 255 || in.get() != '\n') return {};
+  image.pixels.assign(std::istreambuf_iterator<char>(in), {});
+  return image;
+}
+
+TEST_F(CliExport, GridIsTheMapsProjectionWithItsMapServerYaml) {
+  const RunResult r = exportTo("grid.pgm");
+  ASSERT_EQ(r.exit_code, 0) << describe(r);
+  const io::OccupancyGrid2D grid = io::projectToGrid(*map_);
+  const std::string summary = "occupancy grid " + std::to_string(grid.width) + " x " + std::to_string(grid.height) +
+                              " pixels at 0.6 m, " + std::to_string(grid.count(io::GridCellState::Occupied)) +
+                              " occupied, " + std::to_string(grid.count(io::GridCellState::Free)) + " free, " +
+                              std::to_string(grid.count(io::GridCellState::Unknown)) + " unknown";
+  EXPECT_NE(r.out.find(summary), std::string::npos) << r.out << "\nwanted: " << summary;
+  EXPECT_NE(r.out.find("ground at"), std::string::npos) << r.out;
+  const PgmImage image = readPgmImage(out("grid.pgm"));
+  ASSERT_EQ(image.width, grid.width);
+  ASSERT_EQ(image.height, grid.height);
+  ASSERT_EQ(image.pixels.size(), grid.width * grid.height);
+  for (size_t y = 0; y < grid.height; ++y)
+    for (size_t x = 0; x < grid.width; ++x) {
+      const auto value = static_cast<uint8_t>(image.pixels[(grid.height - 1 - y) * grid.width + x]);
+      const io::GridCellState state = grid.at(x, y);
+      ASSERT_EQ(value, state == io::GridCellState::Occupied ? 0 : state == io::GridCellState::Free ? 254 : 205)
+          << x << ", " << y;
+    }
+  const std::string yaml = readFile(out("grid.yaml"));
+  EXPECT_NE(yaml.find("image: \"grid.pgm\"\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("resolution: 0.6\n"), std::string::npos) << yaml;
+  std::ostringstream origin;
+  origin << "origin: [" << grid.origin_x << ", " << grid.origin_y << ", 0]\n";
+  EXPECT_NE(yaml.find(origin.str()), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("negate: 0\n"), std::string::npos) << yaml;
+}
+
+// On the real scan the default band puts the road below it and the cars and
+// buildings in it: the map is the sensor's frame, 1.73 m above the road.
+// Within 20 m of the sensor: farther out the road of this scan rises by about
+// half a metre, more than one band for the whole map can follow.
+TEST_F(CliExport, DefaultBandKeepsTheRoadFreeAndMarksCarsAndBuildings) {
+  const io::OccupancyGrid2D grid = io::projectToGrid(*map_);
+  ASSERT_TRUE(grid.ground_z.has_value());
+  EXPECT_NEAR(*grid.ground_z, -1.73, 0.25);
+  std::map<uint16_t, std::pair<size_t, size_t>> marked;  // class: (occupied columns, cells)
+  for (auto it = map_->begin_leafs(), end = map_->end_leafs(); it != end; ++it) {
+    if (!map_->isNodeOccupied(*it)) continue;
+    size_t px = 0, py = 0;
+    const octomap::point3d c = it.getCoordinate();
+    if (std::hypot(c.x(), c.y()) > 20.0 || !grid.pixelOf(c.x(), c.y(), px, py)) continue;
+    auto& [occupied, cells] = marked[it->getLabel()];
+    ++cells;
+    occupied += grid.at(px, py) == io::GridCellState::Occupied;
+  }
+  auto share = [&](uint16_t label) {
+    const auto& [occupied, cells] = marked[label];
+    return cells == 0 ? -1.0 : static_cast<double>(occupied) / static_cast<double>(cells);
+  };
+  std::printf("columns marked occupied: road %.3f, sidewalk %.3f, car %.3f, building %.3f\n", share(40), share(48),
+              share(10), share(50));
+  EXPECT_LT(share(40), 0.1);   // road
+  EXPECT_LT(share(48), 0.25);  // sidewalk (next to walls and parked cars)
+  EXPECT_GT(share(10), 0.8);   // car
+  EXPECT_GT(share(50), 0.8);   // building
+}
+
+TEST_F(CliExport, GridBandAndThresholdErrorsAreNamed) {
+  // A band the map does not reach: an input error that names the map.
+  RunResult r = exportTo("high.pgm", {"--z-min", "100", "--z-max", "101"});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find(mapPath()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("height band"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out("high.pgm")));
+  EXPECT_FALSE(std::filesystem::exists(out("high.yaml")));
+  // An empty band, a non-number, a probability out of range: usage errors.
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--z-min", "1", "--z-max", "1"}, {"--z-min", "0.5", "--z-max", "-1"},
+        {"--z-min", "low"}, {"--z-max", "inf"}, {"--occupied-prob", "1.5"},
+        {"--occupied-prob", "0.6", "--free-prob", "0.7"}}) {
+    r = exportTo("bad.pgm", bad);
+    EXPECT_EQ(r.exit_code, 2) << bad[0] << " " << bad[1] << "\n" << describe(r);
+    EXPECT_NE(r.err.find(bad[0]), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out("bad.pgm")));
+  // Negative heights are heights (KITTI's road is at -1.7 m), not options.
+  r = exportTo("low.pgm", {"--z-min", "-1.5", "--z-max", "-0.5", "-q"});
+  EXPECT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(std::filesystem::exists(out("low.yaml")));
+  // Grid options on another format are ignored, and said so.
+  r = exportTo("band.bt", {"--z-max", "1"});
+  EXPECT_EQ(r.exit_code, 0) << describe(r);
+  EXPECT_NE(r.err.find("--z-max applies only to .pgm"), std::string::npos) << r.err;
+}
+
+TEST_F(CliExport, GridOfAMissingMapNamesIt) {
+  const RunResult r = runCndt({"export", out("no-such-map.ot"), "-o", out("none.pgm")});
+  EXPECT_EQ(r.exit_code, 1) << describe(r);
+  EXPECT_NE(r.err.find("no-such-map.ot"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out("none.pgm")));
 }
 
 }  // namespace
