@@ -364,6 +364,7 @@ TEST_F(CliExport, GridBandAndThresholdErrorsAreNamed) {
   // An empty band, a non-number, a probability out of range: usage errors.
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--z-min", "1", "--z-max", "1"}, {"--z-min", "0.5", "--z-max", "-1"},
+        {"--z-min", "3"} /* above the default top, ground + 2 m */,
         {"--z-min", "low"}, {"--z-max", "inf"}, {"--occupied-prob", "1.5"},
         {"--occupied-prob", "0.6", "--free-prob", "0.7"}}) {
     r = exportTo("bad.pgm", bad);

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "Command.h"
@@ -91,6 +92,10 @@ std::string writeGrid(const ExportArguments& a, const ClusteredNdtOcTree& tree) 
     grid = io::projectToGrid(tree, settings);
   } catch (const io::EmptyGridError& e) {
     throw InputError(a.map, e.what());
+  } catch (const std::invalid_argument& e) {
+    // Only the band can be wrong here (the options were checked): one end
+    // given, the other derived from the ground, and the two cross.
+    throw UsageError("--z-min/--z-max: " + std::string(e.what()));
   }
   io::writeMapServerMap(grid, a.output);
   return describeGrid(grid, io::mapServerYamlPath(a.output));
