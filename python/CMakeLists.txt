@@ -17,6 +17,7 @@ pybind11_add_module(cndt_octomap_python MODULE NO_EXTRAS
   src/Simulator.cpp
   src/Registration.cpp
   src/Export.cpp
+  src/OccupancyGrid.cpp
 )
 target_link_libraries(cndt_octomap_python PRIVATE
   cndt_octomap cndt_octomap_io cndt_octomap_sim cndt_octomap_eval cndt_octomap_registration)

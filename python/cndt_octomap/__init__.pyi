@@ -315,3 +315,49 @@ def write_cells_pcd(tree: ClusteredNdtOcTree, path: str, ascii: bool = False) ->
 def write_cells_ply(tree: ClusteredNdtOcTree, path: str, ascii: bool = False) -> None: ...
 def write_color_octree(tree: ClusteredNdtOcTree, path: str, coloring: str = "label",
                        include_free: bool = False) -> None: ...
+
+# ---- 2D occupancy grid (`cndt export MAP.ot -o MAP.pgm`) ------------------------------------------
+class EmptyGridError(Error):
+    """Nothing of the map lies in the height band: there is nothing to draw."""
+
+class GridCellState:
+    Unknown: GridCellState
+    Free: GridCellState
+    Occupied: GridCellState
+    name: str
+    value: int
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+
+class GridProjectionSettings:
+    """The height band (None: from the ground estimate) and the occupancy thresholds (None: the map's)."""
+    z_min: Optional[float]
+    z_max: Optional[float]
+    min_height_above_ground_m: float
+    max_height_above_ground_m: float
+    occupied_threshold: Optional[float]
+    free_threshold: Optional[float]
+    def __init__(self) -> None: ...
+
+class OccupancyGrid2D:
+    """One pixel per finest column; row 0 at the lowest y; origin: the corner of pixel (0, 0)."""
+    width: int
+    height: int
+    resolution: float
+    origin_x: float
+    origin_y: float
+    z_min: float
+    z_max: float
+    ground_z: Optional[float]
+    occupied_threshold: float
+    free_threshold: float
+    cells: npt.NDArray[np.uint8]          # (height, width), GridCellState values, read-only view
+    occupancy: npt.NDArray[np.float32]    # (height, width), NaN where unknown, read-only view
+    def at(self, x: int, y: int) -> GridCellState: ...
+    def pixel_of(self, x: float, y: float) -> Optional[Tuple[int, int]]: ...
+    def count(self, state: GridCellState) -> int: ...
+
+def estimate_ground_height(tree: ClusteredNdtOcTree) -> Optional[float]: ...
+def project_to_grid(tree: ClusteredNdtOcTree, settings: GridProjectionSettings = ...) -> OccupancyGrid2D: ...
+def write_map_server_map(grid: OccupancyGrid2D, pgm_path: str) -> None: ...
+def map_server_yaml_path(pgm_path: str) -> str: ...

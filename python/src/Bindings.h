@@ -14,5 +14,6 @@ void bindReaders(pybind11::module_& m);
 void bindSimulator(pybind11::module_& m);
 void bindRegistration(pybind11::module_& m);
 void bindExport(pybind11::module_& m);
+void bindOccupancyGrid(pybind11::module_& m);
 
 }  // namespace cndt::python

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
   cndt::python::bindSimulator(m);
   cndt::python::bindRegistration(m);
   cndt::python::bindExport(m);
+  cndt::python::bindOccupancyGrid(m);
 }

@@ -12,7 +12,7 @@ set(cndt_cli "")
 if(TARGET cndt)
   set(cndt_cli "$<TARGET_FILE:cndt>")
 endif()
-foreach(suite test_tree test_errors test_kitti test_simulator test_example test_stubs)
+foreach(suite test_tree test_errors test_kitti test_simulator test_example test_stubs test_occupancy_grid)
   add_test(NAME Python.${suite}
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/${suite}.py")
   set_tests_properties(Python.${suite} PROPERTIES
