@@ -23,6 +23,7 @@ add_executable(cndt
   cndt/OutputPath.cpp
   cndt/Progress.cpp
   cndt/SettingsText.cpp
+  cndt/StagedFolder.cpp
   cndt/options/ClusteringOptions.cpp
   cndt/options/FrameRange.cpp
   cndt/options/NumberChecks.cpp

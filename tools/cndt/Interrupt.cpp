@@ -1,21 +1,108 @@
 #include "Interrupt.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include "cndt_octomap/AtomicFile.h"
 
 namespace cndt::cli {
 namespace {
 
-volatile std::sig_atomic_t g_interrupted = 0;
+volatile std::sig_atomic_t g_signal = 0;
 
-extern "C" void onInterrupt(int) {
-  g_interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);  // the next Ctrl-C terminates
+// Prepared before any signal can come: the handler may not allocate.
+char g_second_line[1024] = "cndt: second signal: stopped at once; temporary files removed\n";
+size_t g_second_length = std::strlen(g_second_line);
+
+std::string g_command = "cndt";
+std::string g_outputs_note;  // "out.ot unchanged, traj.txt not created"
+
+extern "C" void onSignal(int signal) {
+  if (g_signal != 0) {
+    removeLiveTemporaryFiles();
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, g_second_line, g_second_length);
+    ::_exit(128 + signal);
+  }
+  g_signal = signal;
+}
+
+void prepareSecondLine(const std::string& note) {
+  const std::string line = g_command + ": second signal: stopped at once; temporary files removed" +
+                           (note.empty() ? "" : "; " + note) + "\n";
+  const size_t n = std::min(line.size(), sizeof(g_second_line) - 1);
+  // Written while no handler reads it: set up before the work starts.
+  std::memcpy(g_second_line, line.data(), n);
+  g_second_line[n] = '\0';
+  g_second_length = n;
 }
 
 }  // namespace
 
-void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+void installInterruptHandler() {
+  static bool installed = false;
+  if (installed) return;
+  installed = true;
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction current {};
+    ::sigaction(signal, nullptr, &current);
+    if (signal == SIGHUP && current.sa_handler == SIG_IGN) continue;  // nohup
+    struct sigaction action {};
+    action.sa_handler = onSignal;
+    sigemptyset(&action.sa_mask);
+    // SA_RESTART: a write interrupted by the first signal must go on, not
+    // fail with EINTR and abandon an output that was about to be complete.
+    action.sa_flags = SA_RESTART;
+    ::sigaction(signal, &action, nullptr);
+  }
+}
 
-bool interruptRequested() { return g_interrupted != 0; }
+bool interruptRequested() { return g_signal != 0; }
+
+int interruptSignal() { return g_signal; }
+
+std::string signalName(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "signal " + std::to_string(signal);
+  }
+}
+
+int interruptExitCode() { return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT); }
+
+void setInterruptOutputs(const std::string& command, const std::vector<std::string>& outputs,
+                         const std::string& second_signal_note) {
+  g_command = "cndt " + command;
+  g_outputs_note.clear();
+  for (const std::string& path : outputs) {
+    if (path.empty()) continue;
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(path, ec);
+    g_outputs_note += (g_outputs_note.empty() ? "" : ", ") + path + (exists ? " unchanged" : " not created");
+  }
+  prepareSecondLine(second_signal_note);
+}
+
+void reportInterrupted(const std::string& when, const std::string& written) {
+  std::string line = g_command + ": interrupted by " + signalName(interruptSignal()) + (when.empty() ? "" : " ") +
+                     when + "; ";
+  if (!written.empty())
+    line += written;
+  else
+    line += "nothing written" + (g_outputs_note.empty() ? std::string() : " (" + g_outputs_note + ")");
+  std::cerr << line << std::endl;
+}
+
+void reportInterruptDuringWrite() {
+  if (!interruptRequested()) return;
+  std::cerr << g_command << ": " << signalName(interruptSignal())
+            << " came while the outputs were being written; they were completed" << std::endl;
+}
 
 }  // namespace cndt::cli

@@ -100,8 +100,8 @@ std::unique_ptr<ClusteredNdtOcTree> setUpMapTree(const MapArguments& a);
 std::vector<Input> openMapInputs(const MapArguments& a);
 /// Inserts the chosen scans of every input in order (each registered by
 /// `refiner` first, when given), with progress on stderr and a warning per
-/// input with NaN/Inf points; false (after printing why) when interrupted
-/// by Ctrl-C.
+/// input with NaN/Inf points; false (after printing why) when a signal
+/// (Interrupt.h) came before the last scan was inserted or during it.
 bool insertMapInputs(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& totals, bool quiet,
                      registration::PoseRefiner* refiner = nullptr);
 

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "Console.h"
+#include "cndt_octomap/AtomicFile.h"
 #include "cndt_octomap/Errors.h"
 
 namespace cndt::cli {
@@ -40,6 +42,27 @@ void checkOutputWritable(const std::string& path) {
                               std::strerror(errno) + ")");
   ::close(fd);
   ::unlink(probe.c_str());
+  removeStaleTemporaries(path);
+}
+
+void removeStaleTemporaries(const std::string& path) {
+  std::vector<std::string> removed;
+  for (const std::string& stale : staleTemporaryPaths(path)) {
+    std::error_code ec;
+    if (fs::is_directory(fs::symlink_status(stale, ec))) {
+      // Only a folder cndt sim marked as its own: never a user's folder that
+      // happens to have such a name.
+      if (!fs::exists(fs::path(stale) / kStagingMarker, ec)) continue;
+      fs::remove_all(stale, ec);
+    } else {
+      fs::remove(stale, ec);
+    }
+    if (!ec) removed.push_back(stale);
+  }
+  if (removed.empty()) return;
+  std::string names;
+  for (const std::string& r : removed) names += (names.empty() ? "" : ", ") + r;
+  printWarning("removed what a run killed before it finished left beside " + path + ": " + names);
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

@@ -16,6 +16,15 @@ std::string extensionOf(const std::string& path);
 /// file in it (probed by creating and removing one).
 void checkOutputWritable(const std::string& path);
 
+/// Removes the temporary files (PATH.tmp.PID.N) that a killed run writing
+/// `path` left beside it, and the staging folders of a killed `cndt sim`
+/// (those holding kStagingMarker), with one warning naming them. Leftovers of
+/// a writer still running are not touched. checkOutputWritable calls it.
+void removeStaleTemporaries(const std::string& path);
+
+/// The file that marks a folder as `cndt sim`'s unfinished staging copy.
+inline constexpr const char* kStagingMarker = ".cndt-sim-unfinished";
+
 /// Whether a and b name the same existing file (after resolving links).
 bool sameFile(const std::string& a, const std::string& b);
 

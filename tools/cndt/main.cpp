@@ -9,6 +9,7 @@
 
 #include "Command.h"
 #include "Console.h"
+#include "Interrupt.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_tool/Version.h"
 
@@ -19,7 +20,9 @@ using namespace cndt::cli;
 // Every failure a subcommand can meet ends here as one stderr line.
 int runGuarded(const CommandRunner& run) {
   try {
-    return run();
+    const int code = run();
+    // Commands say "interrupted"; the signal that did it sets the number.
+    return code == kExitInterrupted ? interruptExitCode() : code;
   } catch (const cndt::Error& e) {  // InputError, FileError, MapFormatError: "<file>: <problem>"
     printError(e.what());
   } catch (const UsageError& e) {
@@ -45,7 +48,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Run `cndt COMMAND --help` for the options of a command.\n"
              "Exit status: 0 success, 1 error (bad input, unreadable or unwritable file, corrupt map), "
-             "2 bad command line, 130 interrupted.");
+             "2 bad command line, 130/143/129 interrupted by SIGINT/SIGTERM/SIGHUP (nothing written).");
   // Every subcommand shows the default of each option in its --help.
   app.option_defaults()->always_capture_default();
 

@@ -89,8 +89,7 @@ bool classifyInputs(const ClusteredNdtOcTree& map, const std::vector<Input>& inp
     for (size_t position : in.positions) {
       if (interruptRequested()) {
         progress.finish();
-        printError("interrupted after classifying " + std::to_string(done) + " of " + std::to_string(total) +
-                   " scans; nothing written");
+        reportInterrupted("after classifying " + std::to_string(done) + " of " + std::to_string(total) + " scans");
         return false;
       }
       const io::Scan scan = in.source->read(position);
@@ -119,6 +118,8 @@ bool classifyInputs(const ClusteredNdtOcTree& map, const std::vector<Input>& inp
 }
 
 int runClean(const CleanArguments& a) {
+  installInterruptHandler();
+  setInterruptOutputs("clean", {a.output, a.dynamic, a.save_map});
   checkArguments(a);
   const auto start = std::chrono::steady_clock::now();
   std::vector<Input> inputs;
@@ -143,9 +144,14 @@ int runClean(const CleanArguments& a) {
     return kExitInterrupted;
   if (!a.existing_map.empty() && split.nonfinite > 0)
     printWarning("skipped " + std::to_string(split.nonfinite) + " NaN/Inf points of the inputs");
+  if (interruptRequested()) {
+    reportInterrupted("after classifying every scan, before writing");
+    return kExitInterrupted;
+  }
   io::writePointCloudPcd(a.output, split.kept);
   if (!a.dynamic.empty()) io::writePointCloudPcd(a.dynamic, split.removed);
   if (!a.save_map.empty()) map->write(a.save_map);
+  reportInterruptDuringWrite();
 
   if (a.map.quiet) return kExitOk;
   const size_t kept = split.kept.points.size(), removed = split.removed.points.size();

@@ -73,8 +73,8 @@ int runConvert(const ConvertArguments& a) {
   for (size_t position : positions) {
     if (interruptRequested()) {
       progress.finish();
-      printError("interrupted after " + std::to_string(done) + " scans; " + a.out +
-                 "/pcd holds the scans written so far, gt_cloud.pcd was not written");
+      reportInterrupted("after " + std::to_string(done) + " scans",
+                        a.out + "/pcd holds the scans written so far, gt_cloud.pcd was not written");
       return kExitInterrupted;
     }
     const io::Scan scan = source->read(position);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "Console.h"
+#include "Interrupt.h"
 #include "EvalSubcommands.h"
 #include "OutputPath.h"
 #include "ScoreReport.h"
@@ -38,6 +39,8 @@ std::string percent(double share) {
 }
 
 int runBenchmark(const BenchmarkArguments& a) {
+  installInterruptHandler();
+  setInterruptOutputs("eval benchmark", {a.csv});
   if (!a.csv.empty()) {
     if (extensionOf(a.csv) != ".csv") throw UsageError("--csv " + a.csv + ": the file name must end in .csv");
     checkOutputWritable(a.csv);
@@ -81,7 +84,12 @@ int runBenchmark(const BenchmarkArguments& a) {
     }
   }
   out.flush();
+  if (interruptRequested()) {
+    reportInterrupted("after scoring, before writing", a.csv.empty() ? "nothing written (no --csv)" : "");
+    return kExitInterrupted;
+  }
   if (!a.csv.empty()) writeFileAtomically(a.csv, [&](std::ostream& os) { os << csv.str(); });
+  reportInterruptDuringWrite();
   return kExitOk;
 }
 

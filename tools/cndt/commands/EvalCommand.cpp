@@ -292,8 +292,27 @@ void printScoringNotes(std::ostream& out, const DynamicArguments& a, const eval:
   if (a.scoring.perObject()) printObjectTable(out, a.inputs, parseVariants(a.common), results);
 }
 
+// The CSV files of a run, for the interruption line.
+std::vector<std::string> csvOutputs(const std::string& csv, const std::vector<std::string>& suffixes) {
+  if (csv.empty()) return {};
+  std::vector<std::string> paths = {csv};
+  for (const auto& s : suffixes) paths.push_back(sibling(csv, s));
+  return paths;
+}
+
+// Once the tables are made, before the first CSV is written: the last
+// moment at which a signal still leaves every output as it was.
+bool stoppedBeforeWriting(const std::string& csv) {
+  if (!interruptRequested()) return false;
+  reportInterrupted("after every run, before writing", csv.empty() ? "nothing written (no --csv)" : "");
+  return true;
+}
+
 int runDynamic(const DynamicArguments& a) {
-  checkCsvOutputs(a.common.csv, {"-summary.csv", "-objects.csv"});
+  const std::vector<std::string> suffixes = {"-summary.csv", "-objects.csv"};
+  installInterruptHandler();
+  setInterruptOutputs("eval dynamic", csvOutputs(a.common.csv, suffixes));
+  checkCsvOutputs(a.common.csv, suffixes);
   const std::vector<eval::MapVariant> variants = parseVariants(a.common);
   eval::RunSettings settings = runSettings(a.common);
   settings.accuracy = !a.no_accuracy;
@@ -315,7 +334,7 @@ int runDynamic(const DynamicArguments& a) {
                                               settings, cb);
     });
   } catch (const Stopped&) {
-    printError("interrupted; nothing written");
+    reportInterrupted("during the runs", a.common.csv.empty() ? "nothing written (no --csv)" : "");
     return kExitInterrupted;
   }
 
@@ -395,11 +414,13 @@ int runDynamic(const DynamicArguments& a) {
   if (a.inputs.size() > 1) out << "\nmean ± sd over " << a.inputs.size() << " inputs\n";
   if (settings.accuracy) printScoringNotes(out, a, settings, results);
   out.flush();
+  if (stoppedBeforeWriting(a.common.csv)) return kExitInterrupted;
   if (!a.common.csv.empty()) {
     writeText(a.common.csv, rows.str());
     writeText(sibling(a.common.csv, "-summary.csv"), summary.str());
     if (settings.accuracy) writeText(sibling(a.common.csv, "-objects.csv"), objectCsv(a.inputs, variants, results));
   }
+  reportInterruptDuringWrite();
   return kExitOk;
 }
 
@@ -415,7 +436,11 @@ std::string sequenceIn(const std::string& dataset, const std::string& sequence) 
 }
 
 int runLifelong(const LifelongArguments& a) {
-  checkCsvOutputs(a.common.csv, {"-summary.csv", "-curve.csv", "-curve-mean.csv", "-objects.csv", "-object-curve.csv"});
+  const std::vector<std::string> suffixes = {"-summary.csv", "-curve.csv", "-curve-mean.csv", "-objects.csv",
+                                             "-object-curve.csv"};
+  installInterruptHandler();
+  setInterruptOutputs("eval lifelong", csvOutputs(a.common.csv, suffixes));
+  checkCsvOutputs(a.common.csv, suffixes);
   const std::vector<eval::MapVariant> variants = parseVariants(a.common);
   eval::RunSettings settings = runSettings(a.common);
   settings.lifelong.box_margin_m = a.box_margin_m;
@@ -444,7 +469,7 @@ int runLifelong(const LifelongArguments& a) {
       results[i] = eval::runLifelongEvaluation(p.before, p.after, variants[i % variants.size()], settings, cb);
     });
   } catch (const Stopped&) {
-    printError("interrupted; nothing written");
+    reportInterrupted("during the runs", a.common.csv.empty() ? "nothing written (no --csv)" : "");
     return kExitInterrupted;
   }
 
@@ -567,6 +592,7 @@ int runLifelong(const LifelongArguments& a) {
             << " |\n";
   }
   out.flush();
+  if (stoppedBeforeWriting(a.common.csv)) return kExitInterrupted;
   if (!a.common.csv.empty()) {
     writeText(a.common.csv, rows.str());
     writeText(sibling(a.common.csv, "-summary.csv"), summary.str());
@@ -575,6 +601,7 @@ int runLifelong(const LifelongArguments& a) {
     writeText(sibling(a.common.csv, "-objects.csv"), objects.str());
     writeText(sibling(a.common.csv, "-object-curve.csv"), object_curve.str());
   }
+  reportInterruptDuringWrite();
   return kExitOk;
 }
 

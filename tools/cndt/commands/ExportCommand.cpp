@@ -13,6 +13,7 @@
 
 #include "Command.h"
 #include "Console.h"
+#include "Interrupt.h"
 #include "OutputPath.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/io/CellCloudExport.h"
@@ -34,6 +35,8 @@ struct ExportArguments {
 };
 
 int runExport(const ExportArguments& a) {
+  installInterruptHandler();
+  setInterruptOutputs("export", {a.output});
   const std::string ext = extensionOf(a.output);
   if (ext != ".ot" && ext != ".bt" && ext != ".pcd" && ext != ".ply")
     throw UsageError("-o " + a.output + ": unknown output format '" + ext +
@@ -47,21 +50,30 @@ int runExport(const ExportArguments& a) {
   checkOutputWritable(a.output);
 
   const auto tree = readClusteredNdtOcTree(a.map);
+  // Checked once the data to write is made, just before the write.
+  const auto stopped = [] {
+    if (!interruptRequested()) return false;
+    reportInterrupted("before writing");
+    return true;
+  };
   std::string what;
   if (ext == ".ot") {
     io::ColorOcTreeExportOptions options;
     options.coloring = io::cellColoringFromString(a.color);
     options.include_free = a.all;
     const auto colored = io::toColorOcTree(*tree, options);
+    if (stopped()) return kExitInterrupted;
     io::writeColorOcTree(*colored, a.output);
     what = "ColorOcTree, " + a.color + " colours, " + std::to_string(colored->getNumLeafNodes()) +
            (a.all ? " leaves" : " occupied leaves") + ", " + std::to_string(colored->size()) + " nodes";
   } else if (ext == ".bt") {
+    if (stopped()) return kExitInterrupted;
     tree->writeBinaryConst(a.output);
     what = "OctoMap binary tree, " + std::to_string(tree->size()) + " nodes";
   } else {
     const auto cells = io::occupiedCellPoints(*tree);
     const auto encoding = a.ascii ? io::CloudEncoding::Ascii : io::CloudEncoding::Binary;
+    if (stopped()) return kExitInterrupted;
     if (ext == ".pcd")
       io::writeCellsPcd(a.output, cells, encoding);
     else
@@ -69,6 +81,7 @@ int runExport(const ExportArguments& a) {
     what = std::string(ext == ".pcd" ? "PCD" : "PLY") + (a.ascii ? " ascii" : " binary") + ", " +
            std::to_string(cells.size()) + " occupied cells";
   }
+  reportInterruptDuringWrite();
   if (!a.quiet) std::cout << "wrote " << a.output << " (" << what << ")" << std::endl;
   return kExitOk;
 }

@@ -180,6 +180,8 @@ int runLocalize(LocalizeArguments& a) {
     throw UsageError("-o " + a.output + ": would overwrite the map");
   if (a.output == a.ate_output || a.output == a.errors_output || a.ate_output == a.errors_output)
     throw UsageError("-o, --ate-out and --errors-out must name different files");
+  installInterruptHandler();
+  setInterruptOutputs("localize", {a.output, a.ate_output, a.errors_output});
   checkOutputWritable(a.output);
   checkOutputWritable(a.ate_output);
   if (!a.errors_output.empty()) checkOutputWritable(a.errors_output);
@@ -211,7 +213,6 @@ int runLocalize(LocalizeArguments& a) {
     std::cerr << "cndt localize: " << seq.source->describe() << ", localizing " << total << " in " << a.map
               << " (" << grid->size() << " Gaussians)\n";
 
-  installInterruptHandler();
   loc::NdtMcl filter(grid, a.filter);
   ScanProgress progress(total, ScanProgress::styleFor(a.quiet), "localize");
   std::vector<loc::StampedPose> trajectory;
@@ -223,8 +224,7 @@ int runLocalize(LocalizeArguments& a) {
   for (size_t k = 0; k < total; ++k) {
     if (interruptRequested()) {
       progress.finish();
-      printError("interrupted after " + std::to_string(k) + " of " + std::to_string(total) +
-                 " scans; nothing written");
+      reportInterrupted("after " + std::to_string(k) + " of " + std::to_string(total) + " scans");
       return kExitInterrupted;
     }
     const io::Scan scan = seq.source->read(seq.positions[k]);
@@ -262,6 +262,10 @@ int runLocalize(LocalizeArguments& a) {
     progress.update(k + 1);
   }
   progress.finish();
+  if (interruptRequested()) {
+    reportInterrupted("after all " + std::to_string(total) + " scans, before writing");
+    return kExitInterrupted;
+  }
 
   const loc::AteResult ate = loc::computeAte(estimates, truth, a.lost_threshold_m);
   const loc::AteResult odometry_ate = loc::computeAte(odometry_used, truth, a.lost_threshold_m);
@@ -273,6 +277,7 @@ int runLocalize(LocalizeArguments& a) {
   loc::writeTumTrajectory(a.output, trajectory, header.str());
   writeAteFile(a.ate_output, ate, odometry_ate, updates_per_s, a.map, a.output);
   if (!a.errors_output.empty()) writeErrorsFile(a.errors_output, trajectory, frames, estimates, truth, odometry_used);
+  reportInterruptDuringWrite();
 
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.quiet) {

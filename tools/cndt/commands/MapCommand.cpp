@@ -19,6 +19,7 @@
 #include "MapStatistics.h"
 #include "OutputPath.h"
 #include "Progress.h"
+#include "StagedFolder.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/io/Scan.h"
@@ -84,9 +85,11 @@ std::vector<Input> openInputs(const MapArguments& a) {
     } catch (const InputError& e) {
       // The reader cannot know the option that helps; the command can.
       if (e.path().size() >= 9 && e.path().compare(e.path().size() - 9, 9, "poses.txt") == 0 &&
-          e.problem().find("does not exist") != std::string::npos)
+          e.problem().find("does not exist") != std::string::npos) {
+        if (const std::string note = unfinishedSimulationNote(path); !note.empty()) throw InputError(path, note);
         throw InputError(e.path(), "does not exist: the sequence has no poses; pass --pose identity to map "
                                    "every scan in its own sensor frame");
+      }
       throw;
     }
     try {
@@ -189,8 +192,7 @@ bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& tot
     for (size_t position : in.positions) {
       if (interruptRequested()) {
         progress.finish();
-        printError("interrupted after " + std::to_string(done) + " of " + std::to_string(total) +
-                   " scans; nothing written");
+        reportInterrupted("after " + std::to_string(done) + " of " + std::to_string(total) + " scans");
         return false;
       }
       insertScan(tree, in, in.source->read(position), totals, refiner);
@@ -198,6 +200,11 @@ bool insertAll(ClusteredNdtOcTree& tree, std::vector<Input>& inputs, Totals& tot
     }
   }
   progress.finish();
+  // A signal during the last scan: still nothing written, as promised.
+  if (interruptRequested()) {
+    reportInterrupted("after all " + std::to_string(total) + " scans, before writing");
+    return false;
+  }
   if (refiner) {
     totals.scans_refined = refiner->scansRefined();
     totals.scans_rejected = refiner->scansRejected();
@@ -223,6 +230,8 @@ void writeTrajectory(const std::string& path, const Totals& t, bool refined) {
 }
 
 int runMap(const MapArguments& a) {
+  installInterruptHandler();
+  setInterruptOutputs("map", {a.output, a.trajectory});
   if (extensionOf(a.output) != ".ot")
     throw UsageError("-o " + a.output +
                      ": a map is written as .ot (export it to .bt, .pcd or .ply with `cndt export`)");
@@ -245,6 +254,7 @@ int runMap(const MapArguments& a) {
 
   tree->write(a.output);  // crash-safe: the old file stays until the new one is complete
   if (!a.trajectory.empty()) writeTrajectory(a.trajectory, totals, refiner != nullptr);
+  reportInterruptDuringWrite();
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!a.quiet) printSummary(a, *tree, inputs, totals, total_s);
   return kExitOk;

@@ -12,7 +12,9 @@
 
 #include "Command.h"
 #include "Console.h"
+#include "Interrupt.h"
 #include "Progress.h"
+#include "StagedFolder.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/eval/DynamicMapExport.h"
 #include "cndt_octomap/sim/GroundTruth.h"
@@ -49,17 +51,22 @@ std::string presetList() {
   return s.str();
 }
 
+// Thrown from the scan loop when a signal asks to stop: scans done.
+struct Stopped {
+  size_t done;
+};
+
 // OUT/NN/{pcd/NNNNNN.pcd, gt_cloud.pcd} per traversal: the DynamicMap
 // Benchmark's layout, points in the world frame as the LiDAR saw them.
 std::vector<std::string> writeDynamicMapScenario(const sim::Scenario& scenario, const SimArguments& a,
-                                                 ScanProgress& progress) {
+                                                 const std::string& root, ScanProgress& progress) {
   eval::DynamicMapExportSettings settings;
   settings.ground_truth.max_range_m = a.gt_max_range_m;
   std::vector<std::string> dirs;
   size_t done = 0;
   sim::SimulatedScan scan;
   for (size_t t = 0; t < scenario.traversals.size(); ++t) {
-    const std::string dir = a.out + "/" + scenario.traversals[t].sequence;
+    const std::string dir = root + "/" + scenario.traversals[t].sequence;
     eval::DynamicMapExporter exporter(dir, settings);
     // The layout has no sensor frame: the scans go into the world by the
     // reported pose, as a user's input would, and gt_cloud.pcd holds the
@@ -75,9 +82,10 @@ std::vector<std::string> writeDynamicMapScenario(const sim::Scenario& scenario, 
       }
       exporter.addScan(world, scan.labels, {}, reported[k]);
       progress.update(++done);
+      if (interruptRequested()) throw Stopped{done};
     }
     exporter.finish();
-    dirs.push_back(dir);
+    dirs.push_back(scenario.traversals[t].sequence);
   }
   return dirs;
 }
@@ -94,21 +102,44 @@ int runSim(const SimArguments& a) {
   scenario.pose_error.odometry.along_sd_m = a.odometry_noise_m;
   scenario.pose_error.odometry.across_sd_m = 0.5 * a.odometry_noise_m;
   scenario.pose_error.kind = sim::parsePoseErrorKind(a.pose_error);
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) throw FileError(a.out, "cannot create the output folder (" + ec.message() + ")");
+  installInterruptHandler();
+  // Written into a folder beside OUT and moved into place once complete: an
+  // interrupted run leaves OUT as it was.
+  StagedFolder staged(a.out);
+  setInterruptOutputs("sim", {a.out}, "the next cndt sim on " + a.out + " removes " + staged.path());
   size_t total = 0;
   for (const auto& t : scenario.traversals) total += t.scans;
   ScanProgress progress(total, ScanProgress::styleFor(a.quiet), "sim");
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::string> dirs;
-  if (a.format == "dynamicmap") {
-    dirs = writeDynamicMapScenario(scenario, a, progress);
-  } else {
-    sim::writeScenario(scenario, a.out, [&](size_t done, size_t) { progress.update(done); });
-    for (size_t t = 0; t < scenario.traversals.size(); ++t) dirs.push_back(sim::sequenceDirectory(a.out, scenario, t));
+  std::vector<std::string> dirs;  // relative to OUT
+  try {
+    if (a.format == "dynamicmap") {
+      dirs = writeDynamicMapScenario(scenario, a, staged.path(), progress);
+    } else {
+      sim::writeScenario(scenario, staged.path(), [&](size_t done, size_t) {
+        progress.update(done);
+        if (interruptRequested()) throw Stopped{done};
+      });
+      for (size_t t = 0; t < scenario.traversals.size(); ++t) dirs.push_back(sim::sequenceDirectory(".", scenario, t).substr(2));
+    }
+  } catch (const Stopped& stopped) {
+    progress.finish();
+    reportInterrupted("after " + std::to_string(stopped.done) + " of " + std::to_string(total) + " scans");
+    return kExitInterrupted;
   }
   progress.finish();
+  if (interruptRequested()) {
+    reportInterrupted("after all " + std::to_string(total) + " scans, before moving them into place");
+    return kExitInterrupted;
+  }
+  if (a.format == "dynamicmap")
+    staged.commit({}, dirs, {"pcd", "gt_cloud.pcd"});
+  else
+    staged.commit({"scenario.txt"}, dirs,
+                  {"velodyne", "labels", "poses.txt", "poses_groundtruth.txt", "calib.txt", "times.txt", "objects.csv",
+                   "boxes.csv"});
+  reportInterruptDuringWrite();
+  for (std::string& dir : dirs) dir = a.out + "/" + dir;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostream& out = std::cout;
   out << "preset " << a.preset << ", seed " << a.seed << ": " << total << " scans in "
