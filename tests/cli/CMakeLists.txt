@@ -12,7 +12,7 @@ find_program(CNDT_CONVERT_OCTREE convert_octree)
 find_program(CNDT_COMPARE_OCTREES compare_octrees)
 find_program(CNDT_GRAPH2TREE graph2tree)
 
-foreach(suite basics map update export info bad_input progress crash_safety clean dynamicmap)
+foreach(suite basics map update export info bad_input progress crash_safety clean dynamicmap interrupt)
   cndt_add_test(test_cli_${suite} SOURCES test_${suite}.cpp LIBS cndt_octomap_io)
   target_compile_definitions(test_cli_${suite} PRIVATE
     CNDT_EXE="$<TARGET_FILE:cndt>"
