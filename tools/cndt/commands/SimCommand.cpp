@@ -167,7 +167,8 @@ CommandRunner setupSim(CLI::App& app) {
   app.add_option("--preset", a->preset, "Scene to simulate: " + presetList())
       ->capture_default_str()
       ->check(CLI::IsMember(sim::scenarioPresets()));
-  app.add_option("-o,--output", a->out, "Output folder; sequences go to OUT/sequences/NN (kitti) or OUT/NN (dynamicmap)")
+  app.add_option("-o,--output", a->out, "Output folder; sequences go to OUT/sequences/NN (kitti) or OUT/NN (dynamicmap). Written into "
+                 "OUT.tmp.PID.N beside it and moved into place when complete: an interrupted run leaves OUT as it was")
       ->required()
       ->type_name("DIR");
   app.add_option("--seed", a->seed, "Random seed: the same seed gives the same files, byte for byte")
