@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -13,7 +14,10 @@
 namespace cndt::cli {
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
+// Set by the handler, which may run on any thread (eval's workers, the
+// map update's): a lock-free atomic is both async-signal-safe and race-free.
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free atomic");
 
 // Prepared before any signal can come: the handler may not allocate.
 char g_second_line[1024] = "cndt: second signal: stopped at once; temporary files removed\n";
@@ -23,12 +27,12 @@ std::string g_command = "cndt";
 std::string g_outputs_note;  // "out.ot unchanged, traj.txt not created"
 
 extern "C" void onSignal(int signal) {
-  if (g_signal != 0) {
+  int none = 0;
+  if (!g_signal.compare_exchange_strong(none, signal)) {
     removeLiveTemporaryFiles();
     [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, g_second_line, g_second_length);
     ::_exit(128 + signal);
   }
-  g_signal = signal;
 }
 
 void prepareSecondLine(const std::string& note) {
@@ -61,9 +65,9 @@ void installInterruptHandler() {
   }
 }
 
-bool interruptRequested() { return g_signal != 0; }
+bool interruptRequested() { return g_signal.load() != 0; }
 
-int interruptSignal() { return g_signal; }
+int interruptSignal() { return g_signal.load(); }
 
 std::string signalName(int signal) {
   switch (signal) {
@@ -74,7 +78,10 @@ std::string signalName(int signal) {
   }
 }
 
-int interruptExitCode() { return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT); }
+int interruptExitCode() {
+  const int signal = g_signal.load();
+  return 128 + (signal != 0 ? signal : SIGINT);
+}
 
 void setInterruptOutputs(const std::string& command, const std::vector<std::string>& outputs,
                          const std::string& second_signal_note) {
