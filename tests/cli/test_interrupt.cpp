@@ -137,9 +137,7 @@ TEST_P(CliInterruptMapSignal, AbandonsTheRunSaysSoAndLeavesTheOldMap) {
   ASSERT_TRUE(e.exited) << "killed by signal " << e.code << " without a word";
   EXPECT_EQ(e.code, 128 + sig) << e.err;
   EXPECT_EQ(count(e.err, "interrupted by SIG"), 1u) << e.err;
-  EXPECT_NE(e.err.find("cndt map: interrupted by " + std::string(sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP")),
-            std::string::npos)
-      << e.err;
+  EXPECT_NE(e.err.find("cndt map: interrupted by SIG" + std::string(sigabbrev_np(sig))), std::string::npos) << e.err;
   EXPECT_NE(e.err.find("nothing written (" + map + " unchanged)"), std::string::npos) << e.err;
   EXPECT_EQ(readFile(map), "the old map\n");
   EXPECT_EQ(filesIn(dir.path().string()), (std::vector<std::string>{"err", "u.ot"}));
@@ -326,7 +324,9 @@ void runRandomCase(const RandomCase& rc, const std::vector<std::string>& baselin
     const RunResult r = runCndt(with_out(baseline_args));
     ASSERT_EQ(r.exit_code, 0) << describe(r);
   };
-  const auto read_output = [&] { return rc.folder ? snapshot(out) : std::map<std::string, std::string>{{"", readFile(out)}}; };
+  const auto read_output = [&] {
+    return rc.folder ? snapshot(out) : std::map<std::string, std::string>{{"", readFile(out)}};
+  };
   make_baseline();
   // How long the program takes to start and a whole run takes here (the
   // faster of two), to spread the signals from late in the start-up (where
@@ -352,9 +352,10 @@ void runRandomCase(const RandomCase& rc, const std::vector<std::string>& baselin
   for (const int sig : signals)
     for (int run = 0; run < signalRuns(); ++run) {
       const auto before = read_output();
+      const int delay_us =
+          std::uniform_int_distribution<int>(start_us / 2, std::max(start_us, run_us + run_us / 10))(rng);
       const Child c = start(with_out(rc.args), dir.file("err"));
-      std::this_thread::sleep_for(
-          std::chrono::microseconds(std::uniform_int_distribution<int>(start_us / 2, std::max(start_us, run_us + run_us / 10))(rng)));
+      std::this_thread::sleep_for(std::chrono::microseconds(delay_us));
       kill(c.pid, sig);
       const Ended e = wait(c);
       const std::string where = rc.name + " " + sigabbrev_np(sig) + " run " + std::to_string(run) + ": exit " +
@@ -394,7 +395,8 @@ TEST_F(CliInterrupt, RandomSignalsDuringSim) {
 
 TEST_F(CliInterrupt, RandomSignalsDuringEval) {
   // Three CSV files: all or none.
-  runRandomCase({"eval", {"eval", "dynamic", sequence(), "--frames", "0:2", "-q", "--csv", "OUT/e.csv"}, "csv", true, true},
+  runRandomCase({"eval", {"eval", "dynamic", sequence(), "--frames", "0:2", "-q", "--csv", "OUT/e.csv"}, "csv", true,
+                 true},
                 {"eval", "dynamic", sequence(), "--frames", "0:0", "-q", "--csv", "OUT/e.csv"}, 3);
 }
 

@@ -27,7 +27,9 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitError = 1,     ///< bad input, unreadable or unwritable file, corrupt map
   kExitUsage = 2,     ///< bad command line
-  kExitInterrupted = 130  ///< stopped by a signal before writing anything; main turns it into 128 + the signal (130, 143, 129)
+  /// Stopped by a signal before writing anything; main turns it into 128 +
+  /// the signal (130 SIGINT, 143 SIGTERM, 129 SIGHUP).
+  kExitInterrupted = 130
 };
 
 using CommandRunner = std::function<int()>;

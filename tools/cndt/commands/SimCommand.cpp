@@ -120,7 +120,8 @@ int runSim(const SimArguments& a) {
         progress.update(done);
         if (interruptRequested()) throw Stopped{done};
       });
-      for (size_t t = 0; t < scenario.traversals.size(); ++t) dirs.push_back(sim::sequenceDirectory(".", scenario, t).substr(2));
+      for (size_t t = 0; t < scenario.traversals.size(); ++t)
+        dirs.push_back(sim::sequenceDirectory(".", scenario, t).substr(2));  // without "./"
     }
   } catch (const Stopped& stopped) {
     progress.finish();
@@ -167,7 +168,8 @@ CommandRunner setupSim(CLI::App& app) {
   app.add_option("--preset", a->preset, "Scene to simulate: " + presetList())
       ->capture_default_str()
       ->check(CLI::IsMember(sim::scenarioPresets()));
-  app.add_option("-o,--output", a->out, "Output folder; sequences go to OUT/sequences/NN (kitti) or OUT/NN (dynamicmap). Written into "
+  app.add_option("-o,--output", a->out,
+                 "Output folder; sequences go to OUT/sequences/NN (kitti) or OUT/NN (dynamicmap). Written into "
                  "OUT.tmp.PID.N beside it and moved into place when complete: an interrupted run leaves OUT as it was")
       ->required()
       ->type_name("DIR");
