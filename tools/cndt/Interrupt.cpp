@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstring>
@@ -39,7 +40,8 @@ void prepareSecondLine(const std::string& note) {
   const std::string line = g_command + ": second signal: stopped at once; temporary files removed" +
                            (note.empty() ? "" : "; " + note) + "\n";
   const size_t n = std::min(line.size(), sizeof(g_second_line) - 1);
-  // Written while no handler reads it: set up before the work starts.
+  // Set before the work starts; two signals during this copy could print
+  // a garbled line, nothing worse (the handler only writes it out).
   std::memcpy(g_second_line, line.data(), n);
   g_second_line[n] = '\0';
   g_second_length = n;
