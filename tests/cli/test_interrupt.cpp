@@ -290,9 +290,9 @@ TEST_F(CliInterrupt, EvalInterruptedLeavesTheCsvFilesAsTheyWere) {
 
 // ---- signals at random moments -------------------------------------------------------
 
-// Runs per command and signal: CNDT_SIGNAL_RUNS, else 20 (180 runs, about
-// 30 s on 2 cores), or 5 under AddressSanitizer, where every start of the
-// instrumented program is slower (180 runs took 79 s there).
+// Runs per command and signal: CNDT_SIGNAL_RUNS, else 20 (180 runs: 8-14 s
+// on 2 cores, three tests), or 5 under AddressSanitizer, where every start
+// of the instrumented program is slower (180 runs: 32 s, 79 s under load).
 int signalRuns() {
   if (const char* v = std::getenv("CNDT_SIGNAL_RUNS")) return std::max(1, std::atoi(v));
 #if defined(__SANITIZE_ADDRESS__)
