@@ -22,6 +22,15 @@ void checkOutputWritable(const std::string& path);
 /// parent does not exist or is not a folder.
 void checkOutputFolder(const std::string& folder);
 
+/// Removes the temporary files (PATH.tmp.PID.N) that a killed run writing
+/// `path` left beside it, and the staging folders of a killed `cndt sim`
+/// (those holding kStagingMarker), with one warning naming them. Leftovers of
+/// a writer still running are not touched. checkOutputWritable calls it.
+void removeStaleTemporaries(const std::string& path);
+
+/// The file that marks a folder as `cndt sim`'s unfinished staging copy.
+inline constexpr const char* kStagingMarker = ".cndt-sim-unfinished";
+
 /// Whether a and b name the same existing file (after resolving links).
 bool sameFile(const std::string& a, const std::string& b);
 
