@@ -22,6 +22,7 @@
 #include "Console.h"
 #include "Interrupt.h"
 #include "OutputPath.h"
+#include "options/NumberChecks.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
 #include "cndt_octomap/Errors.h"
 #include "cndt_octomap/io/CellCloudExport.h"
@@ -46,32 +47,6 @@ struct ExportArguments {
   CLI::Option* ascii_option = nullptr;
   std::vector<CLI::Option*> grid_options;
 };
-
-// Any finite number (heights may be negative: KITTI maps have the road at about -1.7 m).
-CLI::Validator finiteNumber() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size()) return "'" + text + "' is not a number";
-        if (errno == ERANGE || !std::isfinite(v)) return "'" + text + "': must be a finite number";
-        return "";
-      },
-      "");
-}
-
-CLI::Validator probability() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size()) return "'" + text + "' is not a number";
-        if (!(v > 0.0 && v < 1.0)) return "'" + text + "': must be a probability between 0 and 1 (exclusive)";
-        return "";
-      },
-      "");
-}
 
 std::string describeGrid(const io::OccupancyGrid2D& grid, const std::string& yaml) {
   std::string band = "band z " + formatNumber(grid.z_min) + " to " + formatNumber(grid.z_max) + " m";
@@ -215,13 +190,13 @@ CommandRunner setupExport(CLI::App& app) {
   a->grid_options.push_back(grid->add_option("--occupied-prob", a->occupied_prob,
                                              "Occupancy probability from which a cell is an obstacle. Default: "
                                              "the map's occupancy threshold (0.5 unless the map says otherwise)")
-                                ->check(probability())
+                                ->check(openProbability())
                                 ->type_name("P")
                                 ->allow_extra_args(false));
   a->grid_options.push_back(grid->add_option("--free-prob", a->free_prob,
                                              "Probability below which a cell is free. Default: --occupied-prob; "
                                              "cells in between count as unobserved")
-                                ->check(probability())
+                                ->check(openProbability())
                                 ->type_name("P")
                                 ->allow_extra_args(false));
   app.add_flag("-q,--quiet", a->quiet, "Print nothing on success");

@@ -7,18 +7,37 @@
 
 namespace cndt::cli {
 
-CLI::Validator positiveNumber() {
+namespace {
+
+// A real number option: `check` says what is wrong with a parsed finite
+// value ("" when nothing is); text that is not a number, or a number out of
+// double's range, is refused before it is asked.
+template <typename Check>
+CLI::Validator realNumber(const char* placeholder, const char* must_be, Check check) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [must_be, check](std::string& text) -> std::string {
         char* end = nullptr;
         errno = 0;
         const double v = std::strtod(text.c_str(), &end);
         if (text.empty() || end != text.c_str() + text.size()) return "'" + text + "' is not a number";
-        if (errno == ERANGE || !std::isfinite(v) || !(v > 0.0))
-          return "'" + text + "': must be a number greater than 0";
+        if (errno == ERANGE || !std::isfinite(v) || !check(v)) return "'" + text + "': must be " + must_be;
         return "";
       },
-      "POSITIVE");
+      placeholder);
+}
+
+}  // namespace
+
+CLI::Validator positiveNumber() {
+  return realNumber("POSITIVE", "a number greater than 0", [](double v) { return v > 0.0; });
+}
+
+CLI::Validator finiteNumber() {
+  return realNumber("", "a finite number", [](double) { return true; });
+}
+
+CLI::Validator openProbability() {
+  return realNumber("", "a probability between 0 and 1 (exclusive)", [](double v) { return v > 0.0 && v < 1.0; });
 }
 
 CLI::Validator wholeNumberIn(long long low, long long high) {

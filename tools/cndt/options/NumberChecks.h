@@ -9,6 +9,10 @@ namespace cndt::cli {
 
 /// A finite number > 0.
 CLI::Validator positiveNumber();
+/// Any finite number (heights may be negative).
+CLI::Validator finiteNumber();
+/// A probability in (0, 1).
+CLI::Validator openProbability();
 /// A whole number in [low, high].
 CLI::Validator wholeNumberIn(long long low, long long high);
 
