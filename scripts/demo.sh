@@ -7,11 +7,13 @@
 # and prints what is left of the cars that left and of the cars that stayed.
 # Then it writes ColorOcTree exports for octovis and says how to open them.
 #
-#   scripts/demo.sh [--out DIR] [--seed N] [--scans N]
+#   scripts/demo.sh [--out DIR] [--seed N] [--scans N] [--cndt PATH]
 #
-#   --out DIR   where the scene, maps and exports go (default build/demo)
-#   --seed N    simulator seed (default 1)
-#   --scans N   scans per traversal (default 0: the preset's 120)
+#   --out DIR    where the scene, maps and exports go (default build/demo)
+#   --seed N     simulator seed (default 1)
+#   --scans N    scans per traversal (default 0: the preset's 120)
+#   --cndt PATH  run this cndt and skip the package check and the build
+#                (the test that keeps the README's copy of this output true)
 #
 # It also writes, per mode, a page for the browser that shows the map of 00
 # and what the update with 01 removed and added (`cndt view`).
@@ -23,39 +25,43 @@ cd "$(dirname "$0")/.."
 out=build/demo
 seed=1
 scans=0
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+cndt=""
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="${2:?--out needs a folder}"; shift 2 ;;
     --seed) seed="${2:?--seed needs a number}"; shift 2 ;;
     --scans) scans="${2:?--scans needs a number}"; shift 2 ;;
+    --cndt) cndt="${2:?--cndt needs the path of a cndt binary}"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "demo.sh: unknown option $1 (try --help)" >&2; exit 2 ;;
   esac
 done
 
-bash scripts/install-deps.sh
-# The first build compiles the library and PCL-heavy readers: about 11
-# minutes on 2 cores (seconds once built). cmake's percentages show it
-# moving; compiler messages pass through.
-build_start=$(date +%s)
-if [ -x build/tools/cndt ]; then
-  echo "== building the cndt command (build/; up to date in seconds if nothing changed)"
-else
-  echo "== building the cndt command (build/; the first build takes about 11 minutes on 2 cores)"
+if [ -z "$cndt" ]; then
+  bash scripts/install-deps.sh
+  # The first build compiles the library and PCL-heavy readers: about 11
+  # minutes on 2 cores (seconds once built). cmake's percentages show it
+  # moving; compiler messages pass through.
+  build_start=$(date +%s)
+  if [ -x build/tools/cndt ]; then
+    echo "== building the cndt command (build/; up to date in seconds if nothing changed)"
+  else
+    echo "== building the cndt command (build/; the first build takes about 11 minutes on 2 cores)"
+  fi
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j "$(nproc)" --target cndt 2>&1 | awk '
+    /^\[ *[0-9]+%\]/ {
+      match($0, /[0-9]+%/); p = substr($0, RSTART, RLENGTH)
+      if (p != last) { last = p; rest = $0; sub(/^\[ *[0-9]+%\] */, "", rest); printf "   %4s  %s\n", p, rest; fflush() }
+      next
+    }
+    /^(Consolidate|Scanning|Built target)/ { next }
+    { print; fflush() }'
+  build_s=$(( $(date +%s) - build_start ))
+  echo "   built in $build_s s"
+  cndt=build/tools/cndt
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j "$(nproc)" --target cndt 2>&1 | awk '
-  /^\[ *[0-9]+%\]/ {
-    match($0, /[0-9]+%/); p = substr($0, RSTART, RLENGTH)
-    if (p != last) { last = p; rest = $0; sub(/^\[ *[0-9]+%\] */, "", rest); printf "   %4s  %s\n", p, rest; fflush() }
-    next
-  }
-  /^(Consolidate|Scanning|Built target)/ { next }
-  { print; fflush() }'
-build_s=$(( $(date +%s) - build_start ))
-echo "   built in $build_s s"
-cndt=build/tools/cndt
 modes=(octomap ndt-om c-ndt-om)
 start=$(date +%s)
 mkdir -p "$out"

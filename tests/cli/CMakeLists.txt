@@ -42,4 +42,13 @@ if(CNDT_PYTHON3)
   add_test(NAME Docs.MarkedExamplesPrintWhatTheDocsQuote
     COMMAND ${CNDT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py --cndt $<TARGET_FILE:cndt>
       --data ${CNDT_DATA_DIR} ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/cli.md)
+  # The README's copy of the demo's output against a run of the demo (about a
+  # minute on 2 cores). Not in a sanitizer build: the demo maps 240 scans
+  # three times, and the figures it prints do not depend on the build.
+  if(NOT CNDT_SANITIZERS)
+    add_test(NAME Docs.ReadmeQuotesWhatTheDemoPrints
+      COMMAND ${CNDT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_demo.py --cndt $<TARGET_FILE:cndt>
+        --demo ${PROJECT_SOURCE_DIR}/scripts/demo.sh ${PROJECT_SOURCE_DIR}/README.md)
+    set_tests_properties(Docs.ReadmeQuotesWhatTheDemoPrints PROPERTIES TIMEOUT 900)
+  endif()
 endif()
