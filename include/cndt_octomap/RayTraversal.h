@@ -40,10 +40,8 @@ size_t traverseRayKeys(const octomap::OcTreeKey& origin_key, const octomap::OcTr
     if (last[a] == cur[a] || d == 0.0) {
       step[a] = (last[a] > cur[a]) ? 1 : (last[a] < cur[a] ? -1 : 0);
       // A zero component with differing keys is a rounding corner: step it last.
-      // (Its boundary stays above every finite one but below a finished
-      // axis's infinity, however often it steps.)
       t_max[a] = step[a] == 0 ? kInf : std::numeric_limits<double>::max();
-      t_delta[a] = 0.0;
+      t_delta[a] = kInf;
       continue;
     }
     step[a] = d > 0.0 ? 1 : -1;
@@ -51,22 +49,29 @@ size_t traverseRayKeys(const octomap::OcTreeKey& origin_key, const octomap::OcTr
     t_max[a] = (boundary - origin[a]) / d;
     t_delta[a] = resolution / std::abs(d);
   }
-  // An axis that has reached the end voxel takes no more steps: its next
-  // boundary is put at infinity, so the step below is a plain arg-min.
-  for (int a = 0; a < 3; ++a)
-    if (cur[a] == last[a]) t_max[a] = kInf;
   size_t visited = 0;
   octomap::OcTreeKey key;
-  for (; remaining > 0; --remaining) {
+  for (;;) {
     key[0] = static_cast<octomap::key_type>(cur[0]);
     key[1] = static_cast<octomap::key_type>(cur[1]);
     key[2] = static_cast<octomap::key_type>(cur[2]);
+    if (remaining == 0) break;
     visit(key);
     ++visited;
-    // Advance on the axis whose boundary comes first (ties: the lower axis).
-    const int axis = t_max[0] <= t_max[1] ? (t_max[0] <= t_max[2] ? 0 : 2) : (t_max[1] <= t_max[2] ? 1 : 2);
+    // Advance on the axis whose boundary comes first, among those that have
+    // not reached the end voxel yet.
+    int axis = -1;
+    double best = kInf;
+    for (int a = 0; a < 3; ++a) {
+      if (cur[a] == last[a]) continue;
+      if (axis < 0 || t_max[a] < best) {
+        axis = a;
+        best = t_max[a];
+      }
+    }
     cur[axis] += step[axis];
-    t_max[axis] = cur[axis] == last[axis] ? kInf : t_max[axis] + t_delta[axis];
+    t_max[axis] += t_delta[axis];
+    --remaining;
   }
   return visited;
 }
