@@ -99,9 +99,13 @@ struct RayCaster {
       local.last_block = &local.map.block(block_key);
       local.last_block_key = block_key;
     }
-    TraversalEntry& entry = local.last_block->entries[BlockMap::childOf(key)];
-    if (entry.pass == TraversalEntry::kUnvisited) {
+    BlockMap::Block& block = *local.last_block;
+    const unsigned v = BlockMap::voxelOf(key);
+    TraversalEntry& entry = block.entries[v];
+    if (!((block.visited >> v) & 1u)) {
+      block.visited |= uint64_t{1} << v;
       const uint64_t packed = detail::packKey(key);
+      entry.miss_points = 0;
       entry.pass = TraversalEntry::kNoGaussian;
       auto* const* node = index.find(packed);
       const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
@@ -155,11 +159,11 @@ void resetRayScratch(RayScratch& s) {
 // step 3 merges the threads' tables in collectCellEvidence.
 void sortRayBlocks(RayScratch& s) {
   s.block_order.clear();
-  s.map.forEachBlock([&](uint64_t block_key, const BlockMap::Block& b) {
-    s.block_order.push_back({mortonCode(detail::unpackKey(block_key)), &b});
+  s.map.forEachBlock([&](const BlockMap::Block& b) {
+    s.block_order.push_back({mortonCode(detail::unpackKey(b.key)), &b});
   });
   detail::radixSortByKey(s.block_order, s.block_order_scratch,
-                         [](const RayScratch::BlockRef& r) { return r.morton; }, 45);
+                         [](const RayScratch::BlockRef& r) { return r.morton; }, 42);
 }
 
 }  // namespace
@@ -236,39 +240,47 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
 
 namespace {
 
-// A position in one thread's table walked in Morton order: block b of its
-// sorted blocks, child c, as b * 8 + c. Every listed block has at least one
+// A position in one thread's table walked in Morton order: voxel v of block
+// b of its sorted blocks, as b * 64 + v. Every listed block has at least one
 // visited voxel (a block is created by a visit).
 class TableCursor {
  public:
-  explicit TableCursor(const RayScratch& t) : t_(&t), end_(8 * t.block_order.size()) {}
+  static constexpr unsigned kBits = 6;  // 64 voxels a block
+  explicit TableCursor(const RayScratch& t) : t_(&t), end_(t.block_order.size() << kBits) {}
 
   /// The first visited voxel with a Morton code >= m.
   size_t lowerBound(uint64_t m) const {
     const auto& blocks = t_->block_order;
-    const auto it = std::lower_bound(blocks.begin(), blocks.end(), m >> 3,
+    const auto it = std::lower_bound(blocks.begin(), blocks.end(), m >> kBits,
                                      [](const RayScratch::BlockRef& r, uint64_t v) { return r.morton < v; });
     const size_t b = static_cast<size_t>(it - blocks.begin());
-    return visitedFrom(8 * b + ((b < blocks.size() && blocks[b].morton == (m >> 3)) ? (m & 7u) : 0u));
+    const bool same = b < blocks.size() && blocks[b].morton == (m >> kBits);
+    return visitedFrom((b << kBits) + (same ? (m & 63u) : 0u));
   }
   /// The first visited voxel at or after pos (end() if none).
   size_t visitedFrom(size_t pos) const {
-    for (; pos < end_; ++pos)
-      if (entry(pos).pass != TraversalEntry::kUnvisited) return pos;
-    return end_;
+    size_t b = pos >> kBits;
+    if (b >= t_->block_order.size()) return end_;
+    const uint64_t left = t_->block_order[b].block->visited & (~uint64_t{0} << (pos & 63u));
+    if (left) return (b << kBits) + static_cast<size_t>(__builtin_ctzll(left));
+    if (++b == t_->block_order.size()) return end_;
+    return (b << kBits) + static_cast<size_t>(__builtin_ctzll(t_->block_order[b].block->visited));
+  }
+  /// The number of visited voxels in the blocks of [from, to).
+  size_t visitedIn(size_t from, size_t to) const {
+    size_t n = 0;
+    for (size_t b = from >> kBits; b < (to + 63u) >> kBits && b < t_->block_order.size(); ++b)
+      n += static_cast<size_t>(__builtin_popcountll(t_->block_order[b].block->visited));
+    return n;
   }
   size_t end() const { return end_; }
-  uint64_t morton(size_t pos) const { return (t_->block_order[pos >> 3].morton << 3) | (pos & 7u); }
-  const TraversalEntry& entry(size_t pos) const { return t_->block_order[pos >> 3].block->entries[pos & 7u]; }
+  uint64_t morton(size_t pos) const { return (t_->block_order[pos >> kBits].morton << kBits) | (pos & 63u); }
+  const TraversalEntry& entry(size_t pos) const { return t_->block_order[pos >> kBits].block->entries[pos & 63u]; }
   const PassRecord* pass(const TraversalEntry& e) const {
     return e.pass >= 0 ? &t_->passes[static_cast<size_t>(e.pass)] : nullptr;
   }
   octomap::OcTreeKey key(size_t pos) const {
-    const octomap::OcTreeKey base = detail::unpackKey(t_->block_order[pos >> 3].block->tagged & BlockMap::kKeyMask);
-    const unsigned child = pos & 7u;
-    return octomap::OcTreeKey(static_cast<octomap::key_type>(2 * base[0] + (child & 1u)),
-                              static_cast<octomap::key_type>(2 * base[1] + ((child >> 1) & 1u)),
-                              static_cast<octomap::key_type>(2 * base[2] + ((child >> 2) & 1u)));
+    return BlockMap::keyOf(t_->block_order[pos >> kBits].block->key, static_cast<unsigned>(pos & 63u));
   }
 
  private:
@@ -286,16 +298,18 @@ struct EvidenceMerge {
   double logit_hit, logit_miss;
 
   // Where the range [m_first, m_next) starts and ends in every table and in
-  // the local cells (the upper bound of the cells it yields is the sum).
+  // the local cells.
   struct Range {
     std::vector<size_t> e, e_end;
     size_t c = 0, c_end = 0;
-    size_t bound() const {
-      size_t n = c_end - c;
-      for (size_t l = 0; l < e.size(); ++l) n += (e_end[l] - e[l]);  // positions, >= voxels
-      return n;
-    }
   };
+  // An upper bound of the cells the range yields: its local cells and the
+  // voxels of every table's blocks it touches.
+  size_t bound(const Range& r) const {
+    size_t n = r.c_end - r.c;
+    for (size_t l = 0; l < tables.size(); ++l) n += tables[l].visitedIn(r.e[l], r.e_end[l]);
+    return n;
+  }
   Range range(uint64_t m_first, uint64_t m_next, bool last) const {
     Range r;
     r.e.resize(tables.size());
@@ -395,7 +409,7 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   if (tree_.threads_ <= 1) {
     const EvidenceMerge::Range all = merge.range(0, ~0ull, true);
     updates_.clear();
-    detail::reserveWithHeadroom(updates_, all.bound());
+    detail::reserveWithHeadroom(updates_, merge.bound(all));
     merge.mergeRange(all, [&](const CellUpdate& u) { updates_.push_back(u); });
     return;
   }
@@ -411,7 +425,7 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
     if (!longest || t->block_order.size() > longest->block_order.size()) longest = t;
   for (size_t p = 1; p < parts; ++p)
     m_begin[p] = longest && !longest->block_order.empty()
-                     ? longest->block_order[p * longest->block_order.size() / parts].morton << 3
+                     ? longest->block_order[p * longest->block_order.size() / parts].morton << TableCursor::kBits
                      : ~0ull;
   std::vector<size_t>& sizes = tree_.internals_->update_part_sizes;
   sizes.assign(parts, 0);

@@ -30,11 +30,12 @@ namespace cndt {
 // so any thread count and any order of rays give the same bits).
 
 /// A traversed voxel in a thread's table.
+/// Set on its first visit in a scan (its block's `visited` bit says which
+/// entries are set).
 struct TraversalEntry {
-  static constexpr int32_t kUnvisited = -2;
   static constexpr int32_t kNoGaussian = -1;
   uint32_t miss_points = 0;     ///< points of rays through it while it had no valid Gaussian
-  int32_t pass = kUnvisited;    ///< its PassRecord, or kNoGaussian (no payload, no scan Gaussian)
+  int32_t pass = kNoGaussian;   ///< its PassRecord, or kNoGaussian (no payload, no scan Gaussian)
 };
 
 /// A traversed voxel that holds a payload or a scan Gaussian.
@@ -49,11 +50,11 @@ struct PassRecord {
 /// One thread's ray tables, kept from scan to scan. After the rays, its
 /// blocks are listed in Morton order (`block_order`) and the table itself is
 /// what step 3 reads: a voxel's Morton code is its block's, shifted, with
-/// the child index below, so walking the sorted blocks child by child visits
-/// the thread's voxels in Morton order without a copy of them.
+/// its place in the block below, so walking the sorted blocks voxel by voxel
+/// visits the thread's voxels in Morton order without a copy of them.
 struct RayScratch {
   struct BlockRef {
-    uint64_t morton;  ///< of the block (a key with every coordinate halved)
+    uint64_t morton;  ///< of the block (a key with every coordinate divided by 4)
     const detail::ScanBlockMap<TraversalEntry>::Block* block;
   };
   detail::ScanBlockMap<TraversalEntry> map;
