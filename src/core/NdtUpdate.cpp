@@ -515,17 +515,40 @@ void NdtUpdate::clearCell(ClusteredNdtOcTreeNode& node, const CellUpdate& u, App
   node.clearPayload();
 }
 
-void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
-                          const LocalNdtGrid& grid, Clamp clamp, ApplyResult& r) {
-  const double lo = clamp == Clamp::Ndt ? tree_.sensor_model_.clamp_min_log_odds
-                                        : static_cast<double>(tree_.clamping_thres_min);
-  const double hi = clamp == Clamp::Ndt ? tree_.sensor_model_.clamp_max_log_odds
-                                        : static_cast<double>(tree_.clamping_thres_max);
-  const float before = node.getLogOdds();
-  // OctoMap's updateNodeLogOdds: add, then clamp (in float, as OcTree does).
+namespace {
+
+// OctoMap's updateNodeLogOdds: add, then clamp (in float, as OcTree does).
+float updatedLogOdds(float before, const CellUpdate& u, double lo, double hi) {
   float value = before + u.own_weight * u.ownLogOdds() + u.shared_log_odds;
   if (value < lo) value = static_cast<float>(lo);
   if (value > hi) value = static_cast<float>(hi);
+  return value;
+}
+
+}  // namespace
+
+std::pair<double, double> NdtUpdate::clampBounds(Clamp clamp) const {
+  if (clamp == Clamp::Ndt) return {tree_.sensor_model_.clamp_min_log_odds, tree_.sensor_model_.clamp_max_log_odds};
+  return {static_cast<double>(tree_.clamping_thres_min), static_cast<double>(tree_.clamping_thres_max)};
+}
+
+// A leaf without a payload and without a hit only changes its log-odds
+// (applyLeaf), so these updates change nothing when none moves the value.
+bool NdtUpdate::updatesLeaveAsIs(const ClusteredNdtOcTreeNode& node, const CellUpdate* begin,
+                                 const CellUpdate* end, Clamp clamp) const {
+  if (node.hasPayload()) return false;
+  const auto [lo, hi] = clampBounds(clamp);
+  const float value = node.getLogOdds();
+  for (const CellUpdate* u = begin; u != end; ++u)
+    if (u->local_cell >= 0 || updatedLogOdds(value, *u, lo, hi) != value) return false;
+  return true;
+}
+
+void NdtUpdate::applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u,
+                          const LocalNdtGrid& grid, Clamp clamp, ApplyResult& r) {
+  const auto [lo, hi] = clampBounds(clamp);
+  const float before = node.getLogOdds();
+  const float value = updatedLogOdds(before, u, lo, hi);
   node.setLogOdds(value);
   if (value != before) ++r.updated_cells;
 
@@ -571,6 +594,11 @@ void NdtUpdate::applyRecurs(ClusteredNdtOcTreeNode* node, unsigned depth, bool j
     applyLeaf(*node, *begin, grid, clamp, r);
     return;
   }
+  // A pruned node (a leaf above the finest depth) that none of its updates
+  // would change: expanding it would give eight equal children that prune
+  // back into it, so it is left as it is. Free space at the free clamp,
+  // crossed again by the scan's rays, is most of the updates.
+  if (!just_created && !tree_.nodeHasChildren(node) && updatesLeaveAsIs(*node, begin, end, clamp)) return;
   // Splitting for the parallel walk: ranges small enough become tasks; the
   // nodes above them are finished afterwards, bottom-up (`top`, post-order).
   if (split && (static_cast<size_t>(end - begin) <= split_size || depth + tuning::kWalkTaskLevels >= tree_depth)) {

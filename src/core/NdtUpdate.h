@@ -144,6 +144,12 @@ class NdtUpdate {
                    std::vector<ClusteredNdtOcTreeNode*>* top = nullptr);
   void applyLeaf(ClusteredNdtOcTreeNode& node, const CellUpdate& u, const LocalNdtGrid& grid,
                  Clamp clamp, ApplyResult& r);
+  /// The log-odds bounds of the clamp.
+  std::pair<double, double> clampBounds(Clamp clamp) const;
+  /// Whether every update of [begin, end) would leave a leaf of value
+  /// `node`'s (no payload) as it is: no hit, and the clamped sum unchanged.
+  bool updatesLeaveAsIs(const ClusteredNdtOcTreeNode& node, const CellUpdate* begin, const CellUpdate* end,
+                        Clamp clamp) const;
   ClusteredNdtOcTreeNode* createChild(ClusteredNdtOcTreeNode* node, unsigned i, ApplyResult& r);
   bool pruneChildren(ClusteredNdtOcTreeNode* node, ApplyResult& r);
   void clearCell(ClusteredNdtOcTreeNode& node, const CellUpdate& u, ApplyResult& r);
