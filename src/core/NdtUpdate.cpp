@@ -105,12 +105,11 @@ struct RayCaster {
     if (!((block.visited >> v) & 1u)) {
       block.visited |= uint64_t{1} << v;
       const uint64_t packed = detail::packKey(key);
-      entry.miss_points = 0;
-      entry.pass = TraversalEntry::kNoGaussian;
+      entry.state = -1;
       auto* const* node = index.find(packed);
       const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
       if (node || scan_g) {
-        entry.pass = static_cast<int32_t>(local.passes.size());
+        entry.state = static_cast<int32_t>(local.passes.size());
         local.passes.push_back({node ? *node : nullptr, scan_g ? static_cast<int32_t>(*scan_g) : 0});
       }
     }
@@ -120,11 +119,11 @@ struct RayCaster {
   void visit(const octomap::OcTreeKey& key, const LocalNdtCell& c, const Eigen::Vector3d& dir, double length,
              RayScratch& local) const {
     TraversalEntry* entry = &entryOf(key, local);
-    if (entry->pass < 0) {
-      entry->miss_points += c.count;
+    if (!entry->hasPass()) {
+      entry->state -= static_cast<int32_t>(c.count);
       return;
     }
-    PassRecord& rec = local.passes[static_cast<size_t>(entry->pass)];
+    PassRecord& rec = local.passes[static_cast<size_t>(entry->state)];
     const NdtCell* cell = rec.node ? rec.node->payload() : nullptr;
     const double n = c.count;
     PassResult pass;
@@ -135,7 +134,7 @@ struct RayCaster {
       pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
                           scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
     else {
-      entry->miss_points += c.count;  // a payload cell without a valid Gaussian
+      rec.miss_points += static_cast<uint32_t>(c.count);  // a payload cell without a valid Gaussian
       return;
     }
     if (!pass.counted) return;
@@ -277,7 +276,7 @@ class TableCursor {
   uint64_t morton(size_t pos) const { return (t_->block_order[pos >> kBits].morton << kBits) | (pos & 63u); }
   const TraversalEntry& entry(size_t pos) const { return t_->block_order[pos >> kBits].block->entries[pos & 63u]; }
   const PassRecord* pass(const TraversalEntry& e) const {
-    return e.pass >= 0 ? &t_->passes[static_cast<size_t>(e.pass)] : nullptr;
+    return e.hasPass() ? &t_->passes[static_cast<size_t>(e.state)] : nullptr;
   }
   octomap::OcTreeKey key(size_t pos) const {
     return BlockMap::keyOf(t_->block_order[pos >> kBits].block->key, static_cast<unsigned>(pos & 63u));
@@ -367,12 +366,14 @@ struct EvidenceMerge {
       const TraversalEntry& e = t.entry(r.e[l]);
       u.key = t.key(r.e[l]);
       r.e[l] = t.visitedFrom(r.e[l] + 1);
-      miss_points += e.miss_points;
       if (const PassRecord* p = t.pass(e)) {
+        miss_points += p->miss_points;
         pass_fx += p->pass_fx;
         decisive_fx += p->decisive_fx;
         u.decisive_rays += p->decisive_rays;
         if (p->node) u.node = p->node;
+      } else {
+        miss_points += e.missPoints();
       }
       have_node = true;  // the ray step looked the cell up
     }

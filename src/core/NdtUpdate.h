@@ -31,17 +31,22 @@ namespace cndt {
 
 /// A traversed voxel in a thread's table.
 /// Set on its first visit in a scan (its block's `visited` bit says which
-/// entries are set).
+/// entries are set). Four bytes, so that a block of 64 is five cache lines:
+/// a voxel without a Gaussian keeps its miss count here, one with a pass
+/// record keeps it in the record.
 struct TraversalEntry {
-  static constexpr int32_t kNoGaussian = -1;
-  uint32_t miss_points = 0;     ///< points of rays through it while it had no valid Gaussian
-  int32_t pass = kNoGaussian;   ///< its PassRecord, or kNoGaussian (no payload, no scan Gaussian)
+  /// >= 0: the index of its PassRecord; < 0: -1 - the points of the rays
+  /// through it (a scan has fewer than 2^31 points).
+  int32_t state = -1;
+  bool hasPass() const { return state >= 0; }
+  uint32_t missPoints() const { return static_cast<uint32_t>(-1 - state); }  ///< without a pass record
 };
 
 /// A traversed voxel that holds a payload or a scan Gaussian.
 struct PassRecord {
   ClusteredNdtOcTreeNode* node = nullptr;  ///< the map cell, if it has a payload
   int32_t scan_gaussian = 0;               ///< 1-based index of the local cell whose Gaussian judges it, or 0
+  uint32_t miss_points = 0;                ///< points of rays through it while it had no valid Gaussian
   int64_t pass_fx = 0;                     ///< free evidence of non-decisive passes
   int64_t decisive_fx = 0;                 ///< free evidence of decisive passes (h (1-e) > p_th)
   uint32_t decisive_rays = 0;

@@ -8,7 +8,7 @@
 // blocks a ray walks through lie next to each other in memory instead of
 // being scattered over the hash table (probing the scattered table was a
 // cache miss on most block changes). Within a block, the voxels are in
-// Morton order, so a 2x2x2 corner is one cache line; a bit per voxel says
+// Morton order, so a 2x2x2 corner shares a cache line; a bit per voxel says
 // which were visited in this scan, so a block needs no clearing and reading
 // it back skips the unvisited voxels with a bit scan.
 //
@@ -28,9 +28,9 @@ class ScanBlockMap {
  public:
   static constexpr unsigned kVoxels = 64;  // 4x4x4
   struct alignas(64) Block {
+    V entries[kVoxels];    // by the voxel's Morton code within the block; valid where visited
     uint64_t visited = 0;  // bit v: entries[v] was visited in this scan
     uint64_t key = 0;      // the block key
-    V entries[kVoxels];    // by the voxel's Morton code within the block; valid where visited
   };
   static constexpr uint64_t kKeyMask = (uint64_t{1} << 48) - 1;
 
@@ -98,7 +98,7 @@ class ScanBlockMap {
     uint64_t tagged = 0;  // generation << 48 | block key
     uint32_t block = 0;   // its place in the pool
   };
-  static constexpr size_t kPoolChunkBits = 8;  // blocks are allocated 256 at a time (148 KiB)
+  static constexpr size_t kPoolChunkBits = 8;  // blocks are allocated 256 at a time
   static constexpr size_t kPoolChunk = size_t{1} << kPoolChunkBits;
 
   Block& at(size_t i) const { return pool_[i >> kPoolChunkBits][i & (kPoolChunk - 1)]; }
