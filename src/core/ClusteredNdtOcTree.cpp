@@ -152,7 +152,7 @@ void ClusteredNdtOcTree::rebuildIndices() {
     NdtCell* cell = node.payload();
     if (!cell) continue;
     const octomap::OcTreeKey key = it.getKey();
-    internals_->cells[detail::packKey(key)] = &node;
+    internals_->cells.insert(detail::packKey(key), &node);
     if (cell->cluster != 0) clusters_.addMember(cell->cluster, key);
   }
 }

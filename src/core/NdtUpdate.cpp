@@ -74,9 +74,10 @@ namespace {
 struct RayCaster {
   const NdtSensorModel& model;
   const LocalNdtGrid& grid;
-  const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
+  const detail::CellIndex& index;
   const std::vector<ScanGaussian>& scan_gaussians;
   const detail::FlatKeyMap<uint32_t>& scan_gaussian_of;
+  const detail::FlatKeyMap<uint64_t>& scan_gaussian_blocks;  // block key -> mask of scan_gaussian_of's voxels
   Eigen::Vector3d origin;
   octomap::OcTreeKey origin_key;
   double resolution;
@@ -93,19 +94,30 @@ struct RayCaster {
     }
   }
 
+  uint64_t scanGaussianMask(uint64_t block_key) const {
+    const uint64_t* mask = scan_gaussians.empty() ? nullptr : scan_gaussian_blocks.find(block_key);
+    return mask ? *mask : 0;
+  }
+
   TraversalEntry& entryOf(const octomap::OcTreeKey& key, RayScratch& local) const {
-    const uint64_t block_key = BlockMap::blockKey(key);
+    const uint64_t block_key = detail::blockKeyOf(key);
     if (block_key != local.last_block_key || !local.last_block) {
-      local.last_block = &local.map.block(block_key);
+      bool created = false;
+      BlockMap::Block& b = local.map.block(block_key, created);
+      // The voxels that may hold a payload or a scan Gaussian: only these
+      // need the lookups below on their first visit.
+      if (created) b.marked = index.blockMask(block_key) | scanGaussianMask(block_key);
+      local.last_block = &b;
       local.last_block_key = block_key;
     }
     BlockMap::Block& block = *local.last_block;
-    const unsigned v = BlockMap::voxelOf(key);
+    const unsigned v = detail::voxelInBlock(key);
     TraversalEntry& entry = block.entries[v];
     if (!((block.visited >> v) & 1u)) {
       block.visited |= uint64_t{1} << v;
-      const uint64_t packed = detail::packKey(key);
       entry.state = -1;
+      if (!((block.marked >> v) & 1u)) return entry;
+      const uint64_t packed = detail::packKey(key);
       auto* const* node = index.find(packed);
       const uint32_t* scan_g = scan_gaussians.empty() ? nullptr : scan_gaussian_of.find(packed);
       if (node || scan_g) {
@@ -170,7 +182,8 @@ void sortRayBlocks(RayScratch& s) {
 // The scan's own Gaussians, for cells the map has no Gaussian of yet (a ray
 // through a cell with one uses the map's): one slot per local cell, the
 // inverses computed on the tree's threads.
-void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of) {
+void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of,
+                                     detail::FlatKeyMap<uint64_t>& scan_gaussian_blocks) {
   const NdtSensorModel& model = tree_.sensor_model_;
   const auto& index = tree_.internals_->cells;
   std::vector<ScanGaussian>& scan_gaussians = tree_.internals_->scan_gaussians;
@@ -189,8 +202,11 @@ void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMa
     }
   });
   for (size_t i = 0; i < grid.cells.size(); ++i)
-    if (scan_gaussians[i].valid)
-      scan_gaussian_of[detail::packKey(grid.cells[i].key)] = static_cast<uint32_t>(i + 1);
+    if (scan_gaussians[i].valid) {
+      const octomap::OcTreeKey& key = grid.cells[i].key;
+      scan_gaussian_of[detail::packKey(key)] = static_cast<uint32_t>(i + 1);
+      scan_gaussian_blocks[detail::blockKeyOf(key)] |= uint64_t{1} << detail::voxelInBlock(key);
+    }
 }
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
@@ -202,12 +218,15 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   internals.scan_gaussians.clear();
   detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian ? grid.cells.size() + 16
                                                                                         : 16);
-  if (model.judge_new_cells_by_scan_gaussian) prepareScanGaussians(grid, scan_gaussian_of);
+  detail::FlatKeyMap<uint64_t> scan_gaussian_blocks(model.judge_new_cells_by_scan_gaussian ? grid.cells.size() / 4 + 16
+                                                                                            : 16);
+  if (model.judge_new_cells_by_scan_gaussian) prepareScanGaussians(grid, scan_gaussian_of, scan_gaussian_blocks);
   const RayCaster caster{model,
                          grid,
                          internals.cells,
                          internals.scan_gaussians,
                          scan_gaussian_of,
+                         scan_gaussian_blocks,
                          Eigen::Vector3d(origin_pt.x(), origin_pt.y(), origin_pt.z()),
                          origin_key,
                          tree_.getResolution()};
@@ -279,7 +298,7 @@ class TableCursor {
     return e.hasPass() ? &t_->passes[static_cast<size_t>(e.state)] : nullptr;
   }
   octomap::OcTreeKey key(size_t pos) const {
-    return BlockMap::keyOf(t_->block_order[pos >> kBits].block->key, static_cast<unsigned>(pos & 63u));
+    return detail::keyInBlock(t_->block_order[pos >> kBits].block->key, static_cast<unsigned>(pos & 63u));
   }
 
  private:
@@ -293,7 +312,7 @@ struct EvidenceMerge {
   const LocalNdtGrid& grid;
   const std::vector<TableCursor>& tables;   // per thread that cast rays
   const std::vector<uint64_t>& cell_morton;  // of the local cells
-  const detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& index;
+  const detail::CellIndex& index;
   double logit_hit, logit_miss;
 
   // Where the range [m_first, m_next) starts and ends in every table and in
@@ -688,7 +707,7 @@ void NdtUpdate::applyList(std::vector<CellUpdate>& list, const LocalNdtGrid& gri
     tree_.tree_size = static_cast<size_t>(static_cast<int64_t>(tree_.tree_size) + r.nodes_created -
                                           r.nodes_deleted);
     stats_.updated_cells += r.updated_cells;
-    for (const auto& [packed, node] : r.new_cells) cells[packed] = node;
+    for (const auto& [packed, node] : r.new_cells) cells.insert(packed, node);
     for (const auto& [packed, cluster] : r.cleared_cells) {
       cells.erase(packed);
       detail::leaveClusterOf(tree_.clusters_, cluster, detail::unpackKey(packed));

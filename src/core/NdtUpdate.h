@@ -130,7 +130,8 @@ class NdtUpdate {
   void buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
                      double maxrange, LocalNdtGrid& grid);
   void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
-  void prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of);
+  void prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of,
+                            detail::FlatKeyMap<uint64_t>& scan_gaussian_blocks);
   void collectCellEvidence(const LocalNdtGrid& grid);
   struct ApplyResult;
   struct ApplyTask {

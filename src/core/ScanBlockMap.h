@@ -15,11 +15,11 @@
 // Insert-only; emptied in O(1) per scan by a generation stamp in the index's
 // top 16 bits; index and pool keep their capacity from scan to scan.
 
-#include <octomap/OcTreeKey.h>
-
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "VoxelBlock.h"
 
 namespace cndt::detail {
 
@@ -28,9 +28,10 @@ class ScanBlockMap {
  public:
   static constexpr unsigned kVoxels = 64;  // 4x4x4
   struct alignas(64) Block {
-    V entries[kVoxels];    // by the voxel's Morton code within the block; valid where visited
+    V entries[kVoxels];    // by voxelInBlock; valid where visited
     uint64_t visited = 0;  // bit v: entries[v] was visited in this scan
-    uint64_t key = 0;      // the block key
+    uint64_t key = 0;      // the block key (blockKeyOf)
+    uint64_t marked = 0;   // the caller's bits, set when the block is created
   };
   static constexpr uint64_t kKeyMask = (uint64_t{1} << 48) - 1;
 
@@ -44,29 +45,10 @@ class ScanBlockMap {
     }
   }
 
-  /// The key of the block holding voxel k: every coordinate divided by 4.
-  static uint64_t blockKey(const octomap::OcTreeKey& k) {
-    return static_cast<uint64_t>(k[0] >> 2) | (static_cast<uint64_t>(k[1] >> 2) << 16) |
-           (static_cast<uint64_t>(k[2] >> 2) << 32);
-  }
-  /// Voxel k's place in its block: the low six bits of its Morton code
-  /// (x in bit 0, y in bit 1, z in bit 2, then the same one level up).
-  static unsigned voxelOf(const octomap::OcTreeKey& k) {
-    const unsigned x = k[0] & 3u, y = k[1] & 3u, z = k[2] & 3u;
-    return (x & 1u) | ((y & 1u) << 1) | ((z & 1u) << 2) | ((x & 2u) << 2) | ((y & 2u) << 3) | ((z & 2u) << 4);
-  }
-  /// The key of voxel v of the block with key block_key.
-  static octomap::OcTreeKey keyOf(uint64_t block_key, unsigned v) {
-    auto axis = [&](unsigned a) {
-      const unsigned base = static_cast<unsigned>((block_key >> (16 * a)) & 0xFFFF);
-      return static_cast<octomap::key_type>(4 * base + ((v >> a) & 1u) + (((v >> (a + 3)) & 1u) << 1));
-    };
-    return octomap::OcTreeKey(axis(0), axis(1), axis(2));
-  }
-
   /// The block of `block_key`, with no voxel visited on its first use in
-  /// this scan. The reference stays valid until the next newScan().
-  Block& block(uint64_t block_key) {
+  /// this scan (then `created` is set). The reference stays valid until the
+  /// next newScan().
+  Block& block(uint64_t block_key, bool& created) {
     if (slots_.empty()) allocate(1u << 12);
     if ((used_ + 1) * 2 > slots_.size()) grow();
     const uint64_t tagged = (static_cast<uint64_t>(generation_) << 48) | block_key;
@@ -75,9 +57,13 @@ class ScanBlockMap {
       if ((s.tagged >> 48) != generation_) {
         s.tagged = tagged;
         s.block = static_cast<uint32_t>(used_);
+        created = true;
         return newBlock(block_key);
       }
-      if (s.tagged == tagged) return at(s.block);
+      if (s.tagged == tagged) {
+        created = false;
+        return at(s.block);
+      }
     }
   }
 

@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "CellIndex.h"
 #include "FlatKeyMap.h"
 #include "NdtUpdate.h"
 #include "cndt_octomap/ClusteredNdtOcTree.h"
@@ -22,7 +23,7 @@ struct ClusteredNdtOcTree::Internals {
   /// Every leaf that holds a payload. Payload nodes are never pruned or
   /// expanded, so their addresses stay valid until the payload is cleared
   /// or the node deleted, and both paths update this index.
-  detail::FlatKeyMap<ClusteredNdtOcTreeNode*> cells;
+  detail::CellIndex cells;
 
   // Scratch space of the per-scan update, kept so that a stream of scans
   // does not reallocate (not copied with the tree, never saved).

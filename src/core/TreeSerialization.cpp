@@ -171,7 +171,7 @@ void readNodes(detail::BinaryReader& r, ClusteredNdtOcTree& tree, ClusteredNdtOc
 
 // Derives every cell's Gaussian; every cluster id a cell names must be a
 // live cluster of the header, and every cluster must have a member.
-void refreshCellsAndCheckClusters(detail::FlatKeyMap<ClusteredNdtOcTreeNode*>& cells, const ClusterIndex& clusters,
+void refreshCellsAndCheckClusters(detail::CellIndex& cells, const ClusterIndex& clusters,
                                   const ClusterIndex::Snapshot& snap, const NdtSensorModel& model) {
   bool clusters_ok = true;
   cells.forEach([&](uint64_t, ClusteredNdtOcTreeNode* node) {
