@@ -282,6 +282,7 @@ class TableCursor {
     const uint64_t left = t_->block_order[b].block->visited & (~uint64_t{0} << (pos & 63u));
     if (left) return (b << kBits) + static_cast<size_t>(__builtin_ctzll(left));
     if (++b == t_->block_order.size()) return end_;
+    prefetch(b + kPrefetchAhead);
     return (b << kBits) + static_cast<size_t>(__builtin_ctzll(t_->block_order[b].block->visited));
   }
   /// The number of visited voxels in the blocks of [from, to).
@@ -302,6 +303,16 @@ class TableCursor {
   }
 
  private:
+  // The blocks lie in the pool in the order the rays reached them, so the
+  // walk in Morton order jumps about memory: the block a few steps ahead is
+  // fetched while this one is read.
+  static constexpr size_t kPrefetchAhead = 4;
+  void prefetch(size_t b) const {
+    if (b >= t_->block_order.size()) return;
+    const char* p = reinterpret_cast<const char*>(t_->block_order[b].block);
+    for (size_t line = 0; line < sizeof(BlockMap::Block); line += 64) __builtin_prefetch(p + line);
+  }
+
   const RayScratch* t_;
   size_t end_;
 };
