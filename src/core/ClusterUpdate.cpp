@@ -14,11 +14,13 @@ inline double logit(double p) { return std::log(p / (1.0 - p)); }
 }  // namespace
 
 ClusterUpdate::ClusterUpdate(const ClusteredNdtOcTree& tree, ClusterStepState state, std::vector<CellUpdate>& updates,
-                             const LocalNdtGrid& grid, ScanUpdateStats& stats, ParallelFor parallel_for)
+                             const std::vector<uint32_t>& notable, const LocalNdtGrid& grid, ScanUpdateStats& stats,
+                             ParallelFor parallel_for)
     : tree_(tree),
       state_(state),
       clusters_(state.clusters),
       updates_(updates),
+      notable_(notable),
       grid_(grid),
       stats_(stats),
       parallel_for_(std::move(parallel_for)),
@@ -30,19 +32,19 @@ ClusteredNdtOcTreeNode* ClusterUpdate::cellAt(const octomap::OcTreeKey& key) con
 }
 
 size_t ClusterUpdate::updatePartCount() const {
-  return tree_.getThreadCount() <= 1 || updates_.size() < tuning::kSerialUpdates
+  return tree_.getThreadCount() <= 1 || notable_.size() < tuning::kSerialUpdates
              ? 1
              : tuning::kPartsPerThread * tree_.getThreadCount();
 }
 
 template <typename Keep>
 std::vector<uint32_t> ClusterUpdate::selectUpdates(Keep keep) {
-  const size_t n = updates_.size();
+  const size_t n = notable_.size();
   const size_t parts = updatePartCount();
   std::vector<std::vector<uint32_t>> found(parts);
   parallel_for_(parts, [&](size_t p) {
-    for (size_t i = p * n / parts; i < (p + 1) * n / parts; ++i)
-      if (keep(i)) found[p].push_back(static_cast<uint32_t>(i));
+    for (size_t k = p * n / parts; k < (p + 1) * n / parts; ++k)
+      if (keep(notable_[k])) found[p].push_back(notable_[k]);
   });
   std::vector<uint32_t> all;
   for (const std::vector<uint32_t>& f : found) all.insert(all.end(), f.begin(), f.end());
@@ -281,13 +283,13 @@ bool ClusterUpdate::canGrowInto(const ClusteredNdtOcTreeNode* node, uint16_t cls
 
 std::vector<ClusterUpdate::GrowthPart> ClusterUpdate::findGrowthSeeds() {
   const std::vector<CellUpdate>& updates = updates_;
-  const size_t n = updates.size();
+  const size_t n = notable_.size();
   const size_t part_count = updatePartCount();
   std::vector<GrowthPart> parts(part_count);
   parallel_for_(part_count, [&](size_t p) {
     GrowthPart& part = parts[p];
-    for (size_t i = p * n / part_count; i < (p + 1) * n / part_count; ++i) {
-      const CellUpdate& u = updates[i];
+    for (size_t k = p * n / part_count; k < (p + 1) * n / part_count; ++k) {
+      const CellUpdate& u = updates[notable_[k]];
       if (u.local_cell < 0) continue;
       ClusteredNdtOcTreeNode* node = cellAt(u.key);
       if (!node || !tree_.isNodeOccupied(node)) continue;

@@ -43,9 +43,12 @@ class ClusterUpdate {
   /// The step reads the tree through its public interface and changes only
   /// what `state` reaches (the clusters, the payload cells through the cell
   /// index) and the scan's sorted updates; it counts into `stats` and runs
-  /// its parallel scans through `parallel_for`.
+  /// its parallel scans through `parallel_for`. `notable` lists, in order,
+  /// the indices of the updates whose cell has a payload or a hit: the only
+  /// ones its scans over the updates look at.
   ClusterUpdate(const ClusteredNdtOcTree& tree, ClusterStepState state, std::vector<CellUpdate>& updates,
-                const LocalNdtGrid& grid, ScanUpdateStats& stats, ParallelFor parallel_for);
+                const std::vector<uint32_t>& notable, const LocalNdtGrid& grid, ScanUpdateStats& stats,
+                ParallelFor parallel_for);
   /// Step 4a, before the write: rule 3, the evidence counts o, e of the
   /// members the scan touched, their memberships delta (leaving below the
   /// threshold) and the S_i each one shares.
@@ -90,12 +93,12 @@ class ClusterUpdate {
     std::vector<GrowthNeighbour> neighbours;
   };
 
-  /// How many parts a parallel scan over the updates splits them into (part p:
-  /// indices [p n / parts, (p + 1) n / parts)).
+  /// How many parts a parallel scan over the notable updates splits them
+  /// into (part p: notable_[p n / parts, (p + 1) n / parts)).
   size_t updatePartCount() const;
-  /// Indices i of updates_ with keep(i), in order: the scan over all of a
-  /// scan's updates runs on the tree's threads, the work on the few it
-  /// selects stays serial (and so in a fixed order).
+  /// Indices i of notable updates with keep(i), in order: the scan runs on
+  /// the tree's threads, the work on the few it selects stays serial (and
+  /// so in a fixed order). keep(i) must be false for the others.
   template <typename Keep>
   std::vector<uint32_t> selectUpdates(Keep keep);
   size_t touchedIndex(uint32_t root);
@@ -114,6 +117,7 @@ class ClusterUpdate {
   ClusterStepState state_;
   ClusterIndex& clusters_;
   std::vector<CellUpdate>& updates_;
+  const std::vector<uint32_t>& notable_;
   const LocalNdtGrid& grid_;
   ScanUpdateStats& stats_;
   ParallelFor parallel_for_;

@@ -436,12 +436,21 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   const EvidenceMerge merge{grid, tables, cell_morton, tree_.internals_->cells, logit(model.prob_hit),
                             logit(model.prob_miss)};
 
+  // The updates the cluster step reads, listed here so that it need not
+  // scan the whole list (almost all of it is free space).
+  std::vector<uint32_t>& notable = tree_.internals_->notable_updates;
+  notable.clear();
+  auto isNotable = [](const CellUpdate& u) { return u.node || u.local_cell >= 0; };
+
   // One thread: a single pass straight into the list.
   if (tree_.threads_ <= 1) {
     const EvidenceMerge::Range all = merge.range(0, ~0ull, true);
     updates_.clear();
     detail::reserveWithHeadroom(updates_, merge.bound(all));
-    merge.mergeRange(all, [&](const CellUpdate& u) { updates_.push_back(u); });
+    merge.mergeRange(all, [&](const CellUpdate& u) {
+      if (isNotable(u)) notable.push_back(static_cast<uint32_t>(updates_.size()));
+      updates_.push_back(u);
+    });
     return;
   }
   // Parts: Morton ranges [m_begin[p], m_begin[p + 1]), bounded by quantiles
@@ -472,11 +481,15 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
     detail::reserveWithHeadroom(updates_, offset.back());
   }
   updates_.resize(offset.back());
+  std::vector<std::vector<uint32_t>> part_notable(parts);
   parallelFor(parts, 1, [&](size_t p) {
     CellUpdate* out = updates_.data() + offset[p];
-    merge.mergeRange(merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts),
-                     [&](const CellUpdate& u) { *out++ = u; });
+    merge.mergeRange(merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts), [&](const CellUpdate& u) {
+      if (isNotable(u)) part_notable[p].push_back(static_cast<uint32_t>(out - updates_.data()));
+      *out++ = u;
+    });
   });
+  for (const std::vector<uint32_t>& n : part_notable) notable.insert(notable.end(), n.begin(), n.end());
 }
 
 const CellUpdate* findCellUpdate(const std::vector<CellUpdate>& updates, const octomap::OcTreeKey& key) {
@@ -777,7 +790,7 @@ void NdtUpdate::runSteps(const octomap::Pointcloud& points, const uint32_t* labe
   ClusterUpdate clusters(tree_,
                          {tree_.clusters_, tree_.internals_->cells, tree_.internals_->via_cluster_updates,
                           tree_.internals_->via_cluster_scratch},
-                         updates_, grid, stats_,
+                         updates_, tree_.internals_->notable_updates, grid, stats_,
                          [this](size_t n, const std::function<void(size_t)>& body) { parallelFor(n, 1, body); });
   if (objects) {
     detail::StageTimer t(stats_.seconds_clusters);

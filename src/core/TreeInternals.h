@@ -34,6 +34,8 @@ struct ClusteredNdtOcTree::Internals {
   std::vector<const RayScratch*> ray_tables;  // the tables of the threads that cast rays
   std::vector<ScanGaussian> scan_gaussians;
   std::vector<CellUpdate> updates;
+  /// The indices of the updates of cells with a payload or a hit, in order.
+  std::vector<uint32_t> notable_updates;
   /// Members updated only through their cluster (not observed), in Morton
   /// order; applied after `updates`.
   std::vector<CellUpdate> via_cluster_updates, via_cluster_scratch;
