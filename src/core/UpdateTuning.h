@@ -28,7 +28,9 @@ constexpr size_t kWalkTasksPerThread = 16;
 /// ... or of this many levels above the leaves, whichever comes first.
 constexpr unsigned kWalkTaskLevels = 4;
 /// A child's updates are found by binary search in ranges longer than this,
-/// by a linear scan in shorter ones.
-constexpr ptrdiff_t kLinearChildScan = 64;
+/// by a linear scan in shorter ones. The scan reads the records in order,
+/// as the walk will, where the search's probes miss the cache one by one:
+/// 1024 took the walk from 24 to 21.5 ms a scan at 0.2 m (64 before).
+constexpr ptrdiff_t kLinearChildScan = 1024;
 
 }  // namespace cndt::tuning
