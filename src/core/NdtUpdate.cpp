@@ -82,6 +82,10 @@ struct RayCaster {
   octomap::OcTreeKey origin_key;
   double resolution;
 
+  // A ray's walk tracks its block and its voxel's place in the block as it
+  // steps (RayStepper takes the steps traverseRayKeys takes), so a step
+  // within a block costs a few bit operations and the table is probed
+  // only when the ray crosses into another block, about every fourth step.
   void cast(size_t begin, size_t end, RayScratch& local) const {
     for (size_t i = begin; i < end; ++i) {
       const LocalNdtCell& c = grid.cells[i];
@@ -89,8 +93,25 @@ struct RayCaster {
       const double length = dir_full.norm();
       if (!(length > 1e-9)) continue;
       const Eigen::Vector3d dir = dir_full / length;
-      local.traversed += traverseRayKeys(origin_key, c.key, origin, c.mean, resolution,
-                                         [&](const octomap::OcTreeKey& key) { visit(key, c, dir, length, local); });
+      RayStepper walk(origin_key, c.key, origin, c.mean, resolution);
+      local.traversed += walk.remaining();
+      if (walk.remaining() == 0) continue;
+      octomap::OcTreeKey key = origin_key;
+      BlockMap::Block* block = &blockOf(detail::blockKeyOf(key), local);
+      unsigned v = detail::voxelInBlock(key);
+      for (;;) {
+        visit(&entryOf(*block, v, key, local), c, dir, length, local);
+        const int axis = walk.nextAxis();
+        const int step = walk.step(axis);
+        walk.advance(axis);
+        if (walk.remaining() == 0) break;
+        key[axis] = static_cast<octomap::key_type>(key[axis] + step);
+        // The axis's two bits of v (bit axis and bit axis + 3) count as a
+        // two-bit number; it wraps exactly when the ray leaves the block.
+        const unsigned m = 9u << axis;
+        v = (step > 0 ? ((v | ~m) + (1u << axis)) & m : ((v & m) - (1u << axis)) & m) | (v & ~m);
+        if ((key[axis] & 3u) == (step > 0 ? 0u : 3u)) block = &blockOf(detail::blockKeyOf(key), local);
+      }
     }
   }
 
@@ -99,19 +120,22 @@ struct RayCaster {
     return mask ? *mask : 0;
   }
 
-  TraversalEntry& entryOf(const octomap::OcTreeKey& key, RayScratch& local) const {
-    const uint64_t block_key = detail::blockKeyOf(key);
+  BlockMap::Block& blockOf(uint64_t block_key, RayScratch& local) const {
     if (block_key != local.last_block_key || !local.last_block) {
       bool created = false;
       BlockMap::Block& b = local.map.block(block_key, created);
       // The voxels that may hold a payload or a scan Gaussian: only these
-      // need the lookups below on their first visit.
+      // need the lookups of entryOf on their first visit.
       if (created) b.marked = index.blockMask(block_key) | scanGaussianMask(block_key);
       local.last_block = &b;
       local.last_block_key = block_key;
     }
-    BlockMap::Block& block = *local.last_block;
-    const unsigned v = detail::voxelInBlock(key);
+    return *local.last_block;
+  }
+
+  // Voxel v of `block`, which is `key`.
+  TraversalEntry& entryOf(BlockMap::Block& block, unsigned v, const octomap::OcTreeKey& key,
+                          RayScratch& local) const {
     TraversalEntry& entry = block.entries[v];
     if (!((block.visited >> v) & 1u)) {
       block.visited |= uint64_t{1} << v;
@@ -128,9 +152,8 @@ struct RayCaster {
     return entry;
   }
 
-  void visit(const octomap::OcTreeKey& key, const LocalNdtCell& c, const Eigen::Vector3d& dir, double length,
+  void visit(TraversalEntry* entry, const LocalNdtCell& c, const Eigen::Vector3d& dir, double length,
              RayScratch& local) const {
-    TraversalEntry* entry = &entryOf(key, local);
     if (!entry->hasPass()) {
       entry->state -= static_cast<int32_t>(c.count);
       return;
