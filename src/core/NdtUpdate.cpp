@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "CellGaussian.h"
 #include "ClusterUpdate.h"
@@ -36,25 +37,51 @@ struct PassResult {
   double log_odds = 0.0;  // n * logit(p)
 };
 
+// A pass whose x_ML has a squared Mahalanobis distance above this from the
+// Gaussian adds exactly nothing (see zeroPassDistance).
 PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean,
                         const Eigen::Matrix3d& inv, const Eigen::Vector3d& origin,
-                        const Eigen::Vector3d& dir, double length, double n) {
+                        const Eigen::Vector3d& dir, double length, double n, double zero_beyond) {
   PassResult r;
   const double t = maxLikelihoodPointOnRay(origin, dir, mean, inv);
   if (t > length) return r;
   const Eigen::Vector3d x = origin + t * dir;
   const Eigen::Vector3d dx = x - mean;
-  const double h = std::exp(-0.5 * dx.dot(inv * dx));       // likelihood of x_ML
+  const double q = dx.dot(inv * dx);
+  r.counted = true;
+  if (q > zero_beyond) return r;  // log_odds 0, not decisive: what the full computation gives
+  const double h = std::exp(-0.5 * q);                       // likelihood of x_ML
   const double s = model.sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m;
   const double to_end = length - t;                          // |x_ML - z|
   const double e = std::exp(-to_end * to_end / (2.0 * s * s));  // x_ML explained by the hit itself
   const double p = std::max(model.min_pass_probability, 0.5 - model.eta * h * (1.0 - e));
-  r.counted = true;
   // Decisive: the ray passed through the Gaussian where the hit does not
   // explain it (h (1 - e) > p_th), i.e. its free evidence is strong.
   r.decisive = (model.decisive_needs_free_evidence ? h * (1.0 - e) : h) > model.decisive_likelihood;
   r.log_odds = n * logit(p);
   return r;
+}
+
+// The squared Mahalanobis distance beyond which a pass of a ray of at most
+// max_points points adds exactly nothing (infinity: never). With h < h0 =
+// 1e-9 / (max_points eta), x = eta h (1 - e) < 1e-9 / max_points, p = 0.5 -
+// x and |n logit(p)| < n (4x + 3e-16) < 0.07 / 2^24 for any n <= max_points
+// (below 1e8): the fixed-point value rounds to 0. h < h0 also keeps the pass
+// from being decisive when h0 <= p_th, and p is 0.5 - x, not the floor,
+// when p_min < 0.5 - 1e-6. Saves the two exponentials and the logarithm of
+// most passes: a ray crosses many Gaussians far from their surface.
+double zeroPassDistance(const NdtSensorModel& model, double max_points) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!(model.eta > 0.0) || !(max_points > 0.0) || max_points > 1e8) return kInf;
+  const double h0 = 1e-9 / (max_points * model.eta);
+  if (!(h0 <= model.decisive_likelihood) || !(model.min_pass_probability < 0.5 - 1e-6)) return kInf;
+  return -2.0 * std::log(h0);
+}
+
+double maxPointsPerCell(const LocalNdtGrid& grid) {
+  uint32_t n = 0;
+  for (const LocalNdtCell& c : grid.cells) n = std::max(n, c.count);
+  return n;
 }
 
 }  // namespace
@@ -81,6 +108,7 @@ struct RayCaster {
   Eigen::Vector3d origin;
   octomap::OcTreeKey origin_key;
   double resolution;
+  double zero_pass_beyond;  // zeroPassDistance for the scan's largest local cell
 
   // A ray's walk tracks its block and its voxel's place in the block as it
   // steps (RayStepper takes the steps traverseRayKeys takes), so a step
@@ -164,10 +192,10 @@ struct RayCaster {
     PassResult pass;
     if (cell && cell->gaussian_valid)
       pass = passEvidence(model, cell->moments.meanVector(), unpackSymmetric(cell->inverse_covariance), origin,
-                          dir, length, n);
+                          dir, length, n, zero_pass_beyond);
     else if (rec.scan_gaussian > 0)
       pass = passEvidence(model, grid.cells[rec.scan_gaussian - 1].mean,
-                          scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n);
+                          scan_gaussians[rec.scan_gaussian - 1].inverse, origin, dir, length, n, zero_pass_beyond);
     else {
       rec.miss_points += static_cast<uint32_t>(c.count);  // a payload cell without a valid Gaussian
       return;
@@ -252,7 +280,8 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
                          scan_gaussian_blocks,
                          Eigen::Vector3d(origin_pt.x(), origin_pt.y(), origin_pt.z()),
                          origin_key,
-                         tree_.getResolution()};
+                         tree_.getResolution(),
+                         zeroPassDistance(model, maxPointsPerCell(grid))};
   std::vector<RayScratch*> used;
   if (tree_.threads_ <= 1 || grid.cells.size() < tuning::kSerialRayCells) {
     RayScratch& local = internals.serial_rays;
