@@ -32,6 +32,9 @@ cndt_add_test(test_membership SOURCES test_membership.cpp LIBS cndt_octomap)
 cndt_add_test(test_determinism SOURCES test_determinism.cpp LIBS cndt_octomap cndt_octomap_io)
 cndt_add_test(test_crash_safety SOURCES test_crash_safety.cpp LIBS cndt_octomap)
 cndt_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS cndt_octomap)
+# The update's internal building blocks (header-only, in src/core).
+cndt_add_test(test_update_internals SOURCES test_update_internals.cpp LIBS cndt_octomap)
+target_include_directories(test_update_internals PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 
 # ---- registration with OctoMap's factory, however the library is linked -------
 # read_map names no cndt symbol; the tree type must still be known.

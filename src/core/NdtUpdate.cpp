@@ -10,6 +10,7 @@
 
 #include "CellGaussian.h"
 #include "ClusterUpdate.h"
+#include "PassEvidence.h"
 #include "RadixSort.h"
 #include "StageTimer.h"
 #include "TreeInternals.h"
@@ -20,63 +21,12 @@
 namespace cndt {
 namespace {
 
-constexpr double kFixedScale = 16777216.0;  // 2^24: log-odds to fixed point
-// The sensor noise grows with the distance t of x_ML from the sensor:
-// s = sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m.
-constexpr double kNoiseGrowth_m = 0.5;
-constexpr double kNoiseGrowthRange_m = 30.0;
-
-inline int64_t toFixed(double v) { return std::llround(v * kFixedScale); }
-inline double fromFixed(int64_t v) { return static_cast<double>(v) / kFixedScale; }
-inline double logit(double p) { return std::log(p / (1.0 - p)); }
-
-// Free evidence of one ray through one cell's Gaussian (NDT-OM step 3).
-struct PassResult {
-  bool counted = false;   // false: x_ML lies beyond the ray's end, no evidence
-  bool decisive = false;  // h > p_th
-  double log_odds = 0.0;  // n * logit(p)
-};
-
-// A pass whose x_ML has a squared Mahalanobis distance above this from the
-// Gaussian adds exactly nothing (see zeroPassDistance).
-PassResult passEvidence(const NdtSensorModel& model, const Eigen::Vector3d& mean,
-                        const Eigen::Matrix3d& inv, const Eigen::Vector3d& origin,
-                        const Eigen::Vector3d& dir, double length, double n, double zero_beyond) {
-  PassResult r;
-  const double t = maxLikelihoodPointOnRay(origin, dir, mean, inv);
-  if (t > length) return r;
-  const Eigen::Vector3d x = origin + t * dir;
-  const Eigen::Vector3d dx = x - mean;
-  const double q = dx.dot(inv * dx);
-  r.counted = true;
-  if (q > zero_beyond) return r;  // log_odds 0, not decisive: what the full computation gives
-  const double h = std::exp(-0.5 * q);                       // likelihood of x_ML
-  const double s = model.sensor_noise_m + kNoiseGrowth_m * t / kNoiseGrowthRange_m;
-  const double to_end = length - t;                          // |x_ML - z|
-  const double e = std::exp(-to_end * to_end / (2.0 * s * s));  // x_ML explained by the hit itself
-  const double p = std::max(model.min_pass_probability, 0.5 - model.eta * h * (1.0 - e));
-  // Decisive: the ray passed through the Gaussian where the hit does not
-  // explain it (h (1 - e) > p_th), i.e. its free evidence is strong.
-  r.decisive = (model.decisive_needs_free_evidence ? h * (1.0 - e) : h) > model.decisive_likelihood;
-  r.log_odds = n * logit(p);
-  return r;
-}
-
-// The squared Mahalanobis distance beyond which a pass of a ray of at most
-// max_points points adds exactly nothing (infinity: never). With h < h0 =
-// 1e-9 / (max_points eta), x = eta h (1 - e) < 1e-9 / max_points, p = 0.5 -
-// x and |n logit(p)| < n (4x + 3e-16) < 0.07 / 2^24 for any n <= max_points
-// (below 1e8): the fixed-point value rounds to 0. h < h0 also keeps the pass
-// from being decisive when h0 <= p_th, and p is 0.5 - x, not the floor,
-// when p_min < 0.5 - 1e-6. Saves the two exponentials and the logarithm of
-// most passes: a ray crosses many Gaussians far from their surface.
-double zeroPassDistance(const NdtSensorModel& model, double max_points) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (!(model.eta > 0.0) || !(max_points > 0.0) || max_points > 1e8) return kInf;
-  const double h0 = 1e-9 / (max_points * model.eta);
-  if (!(h0 <= model.decisive_likelihood) || !(model.min_pass_probability < 0.5 - 1e-6)) return kInf;
-  return -2.0 * std::log(h0);
-}
+using detail::fromFixed;
+using detail::logit;
+using detail::PassResult;
+using detail::passEvidence;
+using detail::toFixed;
+using detail::zeroPassDistance;
 
 double maxPointsPerCell(const LocalNdtGrid& grid) {
   uint32_t n = 0;
@@ -134,10 +84,7 @@ struct RayCaster {
         walk.advance(axis);
         if (walk.remaining() == 0) break;
         key[axis] = static_cast<octomap::key_type>(key[axis] + step);
-        // The axis's two bits of v (bit axis and bit axis + 3) count as a
-        // two-bit number; it wraps exactly when the ray leaves the block.
-        const unsigned m = 9u << axis;
-        v = (step > 0 ? ((v | ~m) + (1u << axis)) & m : ((v & m) - (1u << axis)) & m) | (v & ~m);
+        v = detail::stepInBlock(v, axis, step > 0);
         if ((key[axis] & 3u) == (step > 0 ? 0u : 3u)) block = &blockOf(detail::blockKeyOf(key), local);
       }
     }

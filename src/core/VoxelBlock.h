@@ -21,6 +21,16 @@ inline unsigned voxelInBlock(const octomap::OcTreeKey& k) {
   return (x & 1u) | ((y & 1u) << 1) | ((z & 1u) << 2) | ((x & 2u) << 2) | ((y & 2u) << 3) | ((z & 2u) << 4);
 }
 
+/// voxelInBlock of the neighbour one step (+1 if up, else -1) along `axis`
+/// of voxel v: the axis's two bits of v (bit axis and bit axis + 3) count as
+/// a two-bit number, carried or borrowed across the bits between. It wraps
+/// (3 -> 0 or 0 -> 3) exactly when the step leaves the block.
+inline unsigned stepInBlock(unsigned v, int axis, bool up) {
+  const unsigned m = 9u << axis;
+  const unsigned bits = up ? ((v | ~m) + (1u << axis)) & m : ((v & m) - (1u << axis)) & m;
+  return bits | (v & ~m);
+}
+
 /// The key of voxel v of the block with key block_key.
 inline octomap::OcTreeKey keyInBlock(uint64_t block_key, unsigned v) {
   auto axis = [&](unsigned a) {
