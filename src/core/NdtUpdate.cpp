@@ -292,6 +292,8 @@ class TableCursor {
     return n;
   }
   size_t end() const { return end_; }
+  uint64_t blockMorton(size_t b) const { return t_->block_order[b].morton; }
+  uint64_t blockVisited(size_t b) const { return t_->block_order[b].block->visited; }
   uint64_t morton(size_t pos) const { return (t_->block_order[pos >> kBits].morton << kBits) | (pos & 63u); }
   const TraversalEntry& entry(size_t pos) const { return t_->block_order[pos >> kBits].block->entries[pos & 63u]; }
   const PassRecord* pass(const TraversalEntry& e) const {
@@ -368,16 +370,29 @@ struct EvidenceMerge {
   void mergeRange(Range r, Emit&& emit) const {
     for (uint64_t m = next(r); m != ~0ull; m = next(r)) emit(cellUpdate(m, r));
   }
-  /// The number of cells of the range (what mergeRange would emit).
+  /// The number of cells of a range whose bounds are whole blocks (what
+  /// mergeRange would emit), block by block: the voxels of the union of the
+  /// tables' visited bits, and the local cells outside it.
   size_t countRange(Range r) const {
-    size_t n = 0;
-    for (uint64_t m = next(r); m != ~0ull; m = next(r)) {
-      for (size_t l = 0; l < tables.size(); ++l)
-        if (r.e[l] < r.e_end[l] && tables[l].morton(r.e[l]) == m) r.e[l] = tables[l].visitedFrom(r.e[l] + 1);
-      if (r.c < r.c_end && cell_morton[r.c] == m) ++r.c;
-      ++n;
+    std::vector<size_t> b(tables.size()), b_end(tables.size());
+    for (size_t l = 0; l < tables.size(); ++l) {
+      b[l] = r.e[l] >> TableCursor::kBits;
+      b_end[l] = r.e_end[l] >> TableCursor::kBits;  // the block of e_end is the next range's
     }
-    return n;
+    size_t n = 0;
+    for (;;) {
+      // The next block of any table or of the local cells, in Morton order.
+      uint64_t block = r.c < r.c_end ? cell_morton[r.c] >> TableCursor::kBits : ~0ull;
+      for (size_t l = 0; l < tables.size(); ++l)
+        if (b[l] < b_end[l]) block = std::min(block, tables[l].blockMorton(b[l]));
+      if (block == ~0ull) return n;
+      uint64_t visited = 0;
+      for (size_t l = 0; l < tables.size(); ++l)
+        if (b[l] < b_end[l] && tables[l].blockMorton(b[l]) == block) visited |= tables[l].blockVisited(b[l]++);
+      n += static_cast<size_t>(__builtin_popcountll(visited));
+      for (; r.c < r.c_end && (cell_morton[r.c] >> TableCursor::kBits) == block; ++r.c)
+        n += ((visited >> (cell_morton[r.c] & 63u)) & 1u) ? 0 : 1;
+    }
   }
 
   // The update of the cell with Morton code m; advances the table cursors
