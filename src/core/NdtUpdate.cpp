@@ -585,7 +585,7 @@ float updatedLogOdds(float before, const CellUpdate& u, double lo, double hi) {
 
 }  // namespace
 
-std::pair<double, double> NdtUpdate::clampBounds(Clamp clamp) const {
+inline std::pair<double, double> NdtUpdate::clampBounds(Clamp clamp) const {
   if (clamp == Clamp::Ndt) return {tree_.sensor_model_.clamp_min_log_odds, tree_.sensor_model_.clamp_max_log_odds};
   return {static_cast<double>(tree_.clamping_thres_min), static_cast<double>(tree_.clamping_thres_max)};
 }
