@@ -137,6 +137,28 @@ TEST(ScanBlockMap, BlocksAreCreatedOncePerScanAndStayPut) {
     ASSERT_LT(i, order.size());
     EXPECT_EQ(b.key, order[i++]);
   });
+  // Scans of growing size: the index grows in later scans too (and
+  // restarts its generation), and a block found in one scan must never be
+  // handed out in another.
+  for (int scan = 0; scan < 12; ++scan) {
+    map.newScan();
+    std::map<uint64_t, detail::ScanBlockMap<Counter>::Block*> in_scan;
+    const int n = 2000 << (scan / 2);
+    for (int k = 0; k < n; ++k) {
+      const uint64_t key = blockKeyOf(randomKey(rng, 20000, 20000 + 40 * (scan + 2)));
+      bool created = false;
+      auto& b = map.block(key, created);
+      ASSERT_EQ(created, in_scan.count(key) == 0) << "scan " << scan;
+      ASSERT_EQ(b.key, key);
+      if (created) {
+        EXPECT_EQ(b.visited, 0u);
+        in_scan[key] = &b;
+        b.visited = 1;
+      }
+      ASSERT_EQ(&b, in_scan[key]);
+    }
+    ASSERT_EQ(map.blocksUsed(), in_scan.size());
+  }
   // A new scan starts empty: every block is created again, unvisited.
   map.newScan();
   EXPECT_EQ(map.blocksUsed(), 0u);
@@ -145,6 +167,35 @@ TEST(ScanBlockMap, BlocksAreCreatedOncePerScanAndStayPut) {
     const auto& b = map.block(key, created);
     EXPECT_TRUE(created);
     EXPECT_EQ(b.visited, 0u);
+  }
+}
+
+// A growth of the index restarts its generation counter; a block from a
+// scan before must not be found when the counter comes round to that
+// scan's value again.
+TEST(ScanBlockMap, NoBlockOutlivesItsScanAcrossAGrowth) {
+  auto key = [](int i) { return static_cast<uint64_t>(i); };
+  const int big = 3000;
+  for (int wait = 0; wait < 10; ++wait) {
+    detail::ScanBlockMap<Counter> map;
+    bool created = false;
+    // A few small scans raise the generation...
+    for (int s = 0; s < 4; ++s) {
+      map.newScan();
+      for (int i = 0; i < 10; ++i) map.block(key(i), created);
+    }
+    // ...then one grows the index (any of its keys may trigger it)...
+    map.newScan();
+    for (int i = 0; i < big; ++i) map.block(key(1000 + i), created);
+    // ...then, after `wait` empty scans (one of them brings the counter back
+    // to the big scan's value), its keys again: each is new to this scan.
+    for (int s = 0; s < wait; ++s) map.newScan();
+    map.newScan();
+    for (int i = 0; i < big; ++i) {
+      auto& b = map.block(key(1000 + i), created);
+      ASSERT_TRUE(created) << "wait " << wait << " key " << i;
+      ASSERT_EQ(b.key, key(1000 + i));
+    }
   }
 }
 
