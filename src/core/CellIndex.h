@@ -8,55 +8,16 @@
 
 #include <octomap/OcTreeKey.h>
 
+#include "BlockMaskedMap.h"
 #include "FlatKeyMap.h"
-#include "VoxelBlock.h"
 #include "cndt_octomap/ClusterIndex.h"
 #include "cndt_octomap/ClusteredNdtOcTreeNode.h"
 
 namespace cndt::detail {
 
-/// Packed key -> node of every payload cell, and beside it, per 4x4x4
-/// block (VoxelBlock.h), a mask of the voxels that are in the index: a ray
-/// crosses about a million voxels a scan at 0.2 m and almost none holds a
-/// payload, so one probe per block answers for all its voxels.
-class CellIndex {
- public:
-  ClusteredNdtOcTreeNode* const* find(uint64_t packed) const { return nodes_.find(packed); }
-  size_t size() const { return nodes_.size(); }
-
-  void insert(uint64_t packed, ClusteredNdtOcTreeNode* node) {
-    nodes_[packed] = node;
-    blocks_[blockKeyOfPacked(packed)] |= uint64_t{1} << voxelInBlock(unpackKey(packed));
-  }
-  void erase(uint64_t packed) {
-    if (!nodes_.erase(packed)) return;
-    const uint64_t block = blockKeyOfPacked(packed);
-    uint64_t* mask = blocks_.find(block);
-    *mask &= ~(uint64_t{1} << voxelInBlock(unpackKey(packed)));
-    if (*mask == 0) blocks_.erase(block);
-  }
-  /// Empties the index, keeping at most `keep_capacity` slots allocated.
-  void clear(size_t keep_capacity = 0) {
-    nodes_.clear(keep_capacity);
-    blocks_.clear(keep_capacity);
-  }
-
-  /// Bit v set: voxel v of the block (voxelInBlock) is in the index.
-  uint64_t blockMask(uint64_t block_key) const {
-    const uint64_t* mask = blocks_.find(block_key);
-    return mask ? *mask : 0;
-  }
-
-  template <typename F>
-  void forEach(F&& f) const {
-    nodes_.forEach(f);
-  }
-  size_t memoryUsage() const { return nodes_.memoryUsage() + blocks_.memoryUsage(); }
-
- private:
-  FlatKeyMap<ClusteredNdtOcTreeNode*> nodes_;
-  FlatKeyMap<uint64_t> blocks_;  // block key -> mask, only blocks with a voxel in the index
-};
+/// Packed key -> node of every payload cell, with the block masks the ray
+/// step reads once per block.
+using CellIndex = BlockMaskedMap<ClusteredNdtOcTreeNode*>;
 
 /// Takes `key` out of cluster `cluster` (0: none), releasing the cluster
 /// when it has no member left.

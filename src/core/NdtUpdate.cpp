@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "CellGaussian.h"
 #include "ClusterUpdate.h"
@@ -53,8 +52,7 @@ struct RayCaster {
   const LocalNdtGrid& grid;
   const detail::CellIndex& index;
   const std::vector<ScanGaussian>& scan_gaussians;
-  const detail::FlatKeyMap<uint32_t>& scan_gaussian_of;
-  const detail::FlatKeyMap<uint64_t>& scan_gaussian_blocks;  // block key -> mask of scan_gaussian_of's voxels
+  const detail::BlockMaskedMap<uint32_t>& scan_gaussian_of;
   Eigen::Vector3d origin;
   octomap::OcTreeKey origin_key;
   double resolution;
@@ -90,18 +88,13 @@ struct RayCaster {
     }
   }
 
-  uint64_t scanGaussianMask(uint64_t block_key) const {
-    const uint64_t* mask = scan_gaussians.empty() ? nullptr : scan_gaussian_blocks.find(block_key);
-    return mask ? *mask : 0;
-  }
-
   BlockMap::Block& blockOf(uint64_t block_key, RayScratch& local) const {
     if (block_key != local.last_block_key || !local.last_block) {
       bool created = false;
       BlockMap::Block& b = local.map.block(block_key, created);
       // The voxels that may hold a payload or a scan Gaussian: only these
       // need the lookups of entryOf on their first visit.
-      if (created) b.marked = index.blockMask(block_key) | scanGaussianMask(block_key);
+      if (created) b.marked = index.blockMask(block_key) | scan_gaussian_of.blockMask(block_key);
       local.last_block = &b;
       local.last_block_key = block_key;
     }
@@ -180,8 +173,7 @@ void sortRayBlocks(RayScratch& s) {
 // The scan's own Gaussians, for cells the map has no Gaussian of yet (a ray
 // through a cell with one uses the map's): one slot per local cell, the
 // inverses computed on the tree's threads.
-void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of,
-                                     detail::FlatKeyMap<uint64_t>& scan_gaussian_blocks) {
+void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::BlockMaskedMap<uint32_t>& scan_gaussian_of) {
   const NdtSensorModel& model = tree_.sensor_model_;
   const auto& index = tree_.internals_->cells;
   std::vector<ScanGaussian>& scan_gaussians = tree_.internals_->scan_gaussians;
@@ -200,11 +192,8 @@ void NdtUpdate::prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMa
     }
   });
   for (size_t i = 0; i < grid.cells.size(); ++i)
-    if (scan_gaussians[i].valid) {
-      const octomap::OcTreeKey& key = grid.cells[i].key;
-      scan_gaussian_of[detail::packKey(key)] = static_cast<uint32_t>(i + 1);
-      scan_gaussian_blocks[detail::blockKeyOf(key)] |= uint64_t{1} << detail::voxelInBlock(key);
-    }
+    if (scan_gaussians[i].valid)
+      scan_gaussian_of.insert(detail::packKey(grid.cells[i].key), static_cast<uint32_t>(i + 1));
 }
 
 void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origin_pt) {
@@ -214,17 +203,14 @@ void NdtUpdate::castRays(const LocalNdtGrid& grid, const octomap::point3d& origi
   if (!tree_.coordToKeyChecked(origin_pt, origin_key)) return;  // origin outside the key space
   const NdtSensorModel& model = tree_.sensor_model_;
   internals.scan_gaussians.clear();
-  detail::FlatKeyMap<uint32_t> scan_gaussian_of(model.judge_new_cells_by_scan_gaussian ? grid.cells.size() + 16
-                                                                                        : 16);
-  detail::FlatKeyMap<uint64_t> scan_gaussian_blocks(model.judge_new_cells_by_scan_gaussian ? grid.cells.size() / 4 + 16
-                                                                                            : 16);
-  if (model.judge_new_cells_by_scan_gaussian) prepareScanGaussians(grid, scan_gaussian_of, scan_gaussian_blocks);
+  detail::BlockMaskedMap<uint32_t> scan_gaussian_of(
+      model.judge_new_cells_by_scan_gaussian ? grid.cells.size() + 16 : 16);
+  if (model.judge_new_cells_by_scan_gaussian) prepareScanGaussians(grid, scan_gaussian_of);
   const RayCaster caster{model,
                          grid,
                          internals.cells,
                          internals.scan_gaussians,
                          scan_gaussian_of,
-                         scan_gaussian_blocks,
                          Eigen::Vector3d(origin_pt.x(), origin_pt.y(), origin_pt.z()),
                          origin_key,
                          tree_.getResolution(),

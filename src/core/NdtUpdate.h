@@ -130,8 +130,7 @@ class NdtUpdate {
   void buildScanGrid(const octomap::Pointcloud& points, const uint32_t* labels, const octomap::point3d& origin,
                      double maxrange, LocalNdtGrid& grid);
   void castRays(const LocalNdtGrid& grid, const octomap::point3d& origin);
-  void prepareScanGaussians(const LocalNdtGrid& grid, detail::FlatKeyMap<uint32_t>& scan_gaussian_of,
-                            detail::FlatKeyMap<uint64_t>& scan_gaussian_blocks);
+  void prepareScanGaussians(const LocalNdtGrid& grid, detail::BlockMaskedMap<uint32_t>& scan_gaussian_of);
   void collectCellEvidence(const LocalNdtGrid& grid);
   struct ApplyResult;
   struct ApplyTask {
