@@ -270,13 +270,6 @@ class TableCursor {
     prefetch(b + kPrefetchAhead);
     return (b << kBits) + static_cast<size_t>(__builtin_ctzll(t_->block_order[b].block->visited));
   }
-  /// The number of visited voxels in the blocks of [from, to).
-  size_t visitedIn(size_t from, size_t to) const {
-    size_t n = 0;
-    for (size_t b = from >> kBits; b < (to + 63u) >> kBits && b < t_->block_order.size(); ++b)
-      n += static_cast<size_t>(__builtin_popcountll(t_->block_order[b].block->visited));
-    return n;
-  }
   size_t end() const { return end_; }
   uint64_t blockMorton(size_t b) const { return t_->block_order[b].morton; }
   uint64_t blockVisited(size_t b) const { return t_->block_order[b].block->visited; }
@@ -319,13 +312,6 @@ struct EvidenceMerge {
     std::vector<size_t> e, e_end;
     size_t c = 0, c_end = 0;
   };
-  // An upper bound of the cells the range yields: its local cells and the
-  // voxels of every table's blocks it touches.
-  size_t bound(const Range& r) const {
-    size_t n = r.c_end - r.c;
-    for (size_t l = 0; l < tables.size(); ++l) n += tables[l].visitedIn(r.e[l], r.e_end[l]);
-    return n;
-  }
   Range range(uint64_t m_first, uint64_t m_next, bool last) const {
     Range r;
     r.e.resize(tables.size());
@@ -446,7 +432,7 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   if (tree_.threads_ <= 1) {
     const EvidenceMerge::Range all = merge.range(0, ~0ull, true);
     updates_.clear();
-    detail::reserveWithHeadroom(updates_, merge.bound(all));
+    detail::reserveWithHeadroom(updates_, merge.countRange(all));
     merge.mergeRange(all, [&](const CellUpdate& u) {
       if (isNotable(u)) notable.push_back(static_cast<uint32_t>(updates_.size()));
       updates_.push_back(u);
@@ -467,10 +453,11 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
     m_begin[p] = longest && !longest->block_order.empty()
                      ? longest->block_order[p * longest->block_order.size() / parts].morton << TableCursor::kBits
                      : ~0ull;
-  std::vector<size_t>& sizes = tree_.internals_->update_part_sizes;
-  sizes.assign(parts, 0);
+  std::vector<EvidenceMerge::Range> ranges(parts);
+  std::vector<size_t> sizes(parts, 0);
   parallelFor(parts, 1, [&](size_t p) {
-    sizes[p] = merge.countRange(merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts));
+    ranges[p] = merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts);
+    sizes[p] = merge.countRange(ranges[p]);
   });
   std::vector<size_t> offset(parts + 1, 0);
   for (size_t p = 0; p < parts; ++p) offset[p + 1] = offset[p] + sizes[p];
@@ -484,7 +471,7 @@ void NdtUpdate::collectCellEvidence(const LocalNdtGrid& grid) {
   std::vector<std::vector<uint32_t>> part_notable(parts);
   parallelFor(parts, 1, [&](size_t p) {
     CellUpdate* out = updates_.data() + offset[p];
-    merge.mergeRange(merge.range(m_begin[p], m_begin[p + 1], p + 1 == parts), [&](const CellUpdate& u) {
+    merge.mergeRange(ranges[p], [&](const CellUpdate& u) {
       if (isNotable(u)) part_notable[p].push_back(static_cast<uint32_t>(out - updates_.data()));
       *out++ = u;
     });

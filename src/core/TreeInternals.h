@@ -39,7 +39,6 @@ struct ClusteredNdtOcTree::Internals {
   /// Members updated only through their cluster (not observed), in Morton
   /// order; applied after `updates`.
   std::vector<CellUpdate> via_cluster_updates, via_cluster_scratch;
-  std::vector<size_t> update_part_sizes;
 
   /// The task arena of `threads` threads (recreated when the count changes):
   /// the thread count is this tree's setting, never a process-wide one.
